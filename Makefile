@@ -1,0 +1,36 @@
+# One environment (.venv, Python 3.11, numpy < 2 for bpy and pecanpy) holds everything.
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: install demo test test-fast faults bench openapi client clean
+
+$(STAMP): pyproject.toml constraints.txt
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -c constraints.txt -e '.[test,deposition]'
+	$(BIN)/python -m pip install -q -e clients/python
+	touch $(STAMP)
+
+install: $(STAMP)
+
+## Generate 64 grains with the shipped model on the embedded default and print their statistics.
+demo: install
+	$(BIN)/sandgen generate --n 64 --seed 0 --out out/demo
+	$(BIN)/sandgen stats out/demo
+
+## The whole test suite (what CI runs).
+test: install
+	$(BIN)/python -m pytest -q --timeout=1800 tests
+
+## Fault injection and security checks; writes out/reliability.json.
+faults: install
+	$(BIN)/python -m pytest -q tests/faults
+	$(BIN)/sandgen bench reliability --out out/reliability.json --json
+
+openapi: install
+	$(BIN)/python -m services.api.openapi_dump openapi.json
+
+clean:
+	rm -rf $(VENV) out .pytest_cache

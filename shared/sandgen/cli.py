@@ -1,0 +1,20 @@
+"""The `sandgen` command. Each area registers its commands from sandgen.commands."""
+
+import typer
+
+from sandgen.commands import assembly, geometry, model, service
+
+app = typer.Typer(
+    help="Synthesise realistic sand grains and granular assemblies.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+bench_app = typer.Typer(help="Benchmarks (figures for the README).", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
+
+for module in (geometry, model, service, assembly):
+    module.register(app, bench_app)
+
+if __name__ == "__main__":
+    app()
