@@ -1,0 +1,196 @@
+"""Write side of generation work: jobs, their batches, and the one-transaction insert of a batch."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import timedelta
+
+from sqlalchemy import func, select, update
+from sqlalchemy.exc import IntegrityError
+from sqlalchemy.orm import Session
+
+from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
+from sandgen.catalog.storage import encode_mesh
+
+
+@dataclass(frozen=True)
+class GrainRecord:
+    """One measured grain ready for the catalog (mesh in mm)."""
+
+    sample_index: int
+    vertices: object  # (n, 3) float
+    faces: object  # (m, 3) int
+    metrics: dict  # grain_metrics keys: D C F E volume area watertight n_vertices
+
+
+def batch_sizes(n: int, batch_size: int) -> list[int]:
+    """Split n grains into batches of at most batch_size: [128, 128, 44] for (300, 128)."""
+    full, rest = divmod(n, batch_size)
+    return [batch_size] * full + ([rest] if rest else [])
+
+
+def create_generation_job(
+    session: Session, n: int, params: dict, model_version: str, batch_size: int, batch_seeds: list[int]
+) -> Job:
+    """Insert a queued job and its pending batches (flushed, not committed).
+
+    Parameters
+    ----------
+    n : grains; params : the request as stored (seed, steps, sampler, backend, model);
+    batch_seeds : one seed per batch (len == number of batches).
+    """
+    sizes = batch_sizes(n, batch_size)
+    if len(batch_seeds) != len(sizes):
+        raise ValueError(f"{len(sizes)} batches but {len(batch_seeds)} seeds")
+    job = Job(kind="generation", status="queued", params=params, model_version=model_version,
+              n_requested=n, n_done=0, n_batches=len(sizes), batches_done=0, batches_failed=0, progress=0.0)
+    session.add(job)
+    session.flush()
+    session.add_all(
+        JobBatch(job_id=job.id, batch_index=i, n=size, seed=seed, status="pending", attempts=0)
+        for i, (size, seed) in enumerate(zip(sizes, batch_seeds))
+    )
+    session.flush()
+    return job
+
+
+def _lock_job(session: Session, job_id: str) -> Job | None:
+    """The job row, locked for update (serialises batch completions of one job on PostgreSQL)."""
+    return session.execute(select(Job).where(Job.id == job_id).with_for_update()).scalar_one_or_none()
+
+
+def start_batch(session: Session, job_id: str, batch_index: int, worker: str) -> JobBatch | None:
+    """Mark a batch running (attempts + 1) and its job running; None when the batch is already done.
+
+    Raises
+    ------
+    LookupError when the job or batch does not exist.
+    """
+    job = _lock_job(session, job_id)
+    batch = session.get(JobBatch, (job_id, batch_index))
+    if job is None or batch is None:
+        raise LookupError(f"no batch {batch_index} of job {job_id}")
+    if batch.status == "done":
+        return None
+    now = utcnow()
+    batch.status, batch.attempts, batch.worker, batch.started_at, batch.error = (
+        "running", batch.attempts + 1, worker, now, None)
+    if job.status == "queued":
+        job.status, job.started_at = "running", now
+    return batch
+
+
+def _refresh_job(session: Session, job: Job) -> None:
+    """Recompute a job's counts and status from its batches."""
+    session.flush()
+    rows = session.execute(
+        select(JobBatch.status, func.count(), func.coalesce(func.sum(JobBatch.n), 0))
+        .where(JobBatch.job_id == job.id).group_by(JobBatch.status)
+    ).all()
+    by = {status: (count, grains) for status, count, grains in rows}
+    job.batches_done = by.get("done", (0, 0))[0]
+    job.batches_failed = by.get("failed", (0, 0))[0]
+    job.n_done = int(session.execute(select(func.count()).select_from(Grain).where(Grain.job_id == job.id)).scalar_one())
+    job.progress = job.n_done / job.n_requested if job.n_requested else 1.0
+    if job.batches_done == job.n_batches:
+        job.status, job.finished_at = "done", utcnow()
+    elif job.batches_done + job.batches_failed == job.n_batches:
+        job.status, job.finished_at = "failed", utcnow()
+
+
+def complete_batch(session: Session, job_id: str, batch_index: int, grains: list[GrainRecord]) -> bool:
+    """Insert a batch's grains and mark it done, in the caller's transaction; idempotent.
+
+    Returns
+    -------
+    True when the grains were inserted, False when the batch was already done (nothing written).
+    """
+    job = _lock_job(session, job_id)
+    batch = session.get(JobBatch, (job_id, batch_index))
+    if job is None or batch is None:
+        raise LookupError(f"no batch {batch_index} of job {job_id}")
+    if batch.status == "done":
+        return False
+    session.add_all(
+        Grain(model_version=job.model_version, job_id=job_id, batch_index=batch_index,
+              sample_index=g.sample_index, seed=batch.seed,
+              d=float(g.metrics["D"]), c=float(g.metrics["C"]), f=float(g.metrics["F"]), e=float(g.metrics["E"]),
+              volume=float(g.metrics["volume"]), area=float(g.metrics["area"]),
+              watertight=bool(g.metrics["watertight"]), n_vertices=int(g.metrics["n_vertices"]),
+              mesh=encode_mesh(g.vertices, g.faces))
+        for g in grains
+    )
+    batch.status, batch.finished_at, batch.error = "done", utcnow(), None
+    _refresh_job(session, job)
+    return True
+
+
+def fail_batch(session: Session, job_id: str, batch_index: int, error: str, final: bool) -> None:
+    """Record a batch error; `final` marks it failed for good (no retry left), else pending again."""
+    job = _lock_job(session, job_id)
+    batch = session.get(JobBatch, (job_id, batch_index))
+    if job is None or batch is None or batch.status == "done":
+        return
+    batch.status, batch.error = ("failed" if final else "pending"), error[:4000]
+    if final:
+        job.error = f"batch {batch_index}: {error}"[:4000]
+    _refresh_job(session, job)
+
+
+def insert_is_duplicate(exc: IntegrityError) -> bool:
+    """True when an IntegrityError is the (job, batch, sample) uniqueness: the batch is already stored."""
+    return "uq_grains_job_batch_sample" in str(exc.orig) or "UNIQUE constraint failed: grains.job_id" in str(exc.orig)
+
+
+def next_pending_batch(session: Session) -> tuple[str, int] | None:
+    """(job_id, batch_index) of the oldest pending batch (claim it with start_batch), or None."""
+    row = session.execute(
+        select(JobBatch.job_id, JobBatch.batch_index).join(Job, Job.id == JobBatch.job_id)
+        .where(JobBatch.status == "pending").order_by(Job.created_at, JobBatch.batch_index).limit(1)
+    ).first()
+    return (row.job_id, row.batch_index) if row else None
+
+
+def requeue_stale(session: Session, older_than_s: float | None = None) -> list[tuple[str, int]]:
+    """Put running batches back to pending (all of them, or those started more than older_than_s ago).
+
+    Used when a worker died holding them: the database, not the broker, knows what is unfinished.
+    Returns the (job_id, batch_index) pairs requeued.
+    """
+    stmt = select(JobBatch).where(JobBatch.status == "running")
+    if older_than_s is not None:
+        stmt = stmt.where(JobBatch.started_at < utcnow() - timedelta(seconds=older_than_s))
+    batches = session.execute(stmt).scalars().all()
+    for b in batches:
+        b.status = "pending"
+    return [(b.job_id, b.batch_index) for b in batches]
+
+
+def assemblies_ready(session: Session) -> list[str]:
+    """Ids of assemblies to run: queued ones, and those waiting for a generation job that is done."""
+    queued = select(Assembly.id).where(Assembly.status == "queued")
+    waiting = (select(Assembly.id).join(Job, Job.id == Assembly.generation_job_id)
+               .where(Assembly.status == "waiting_for_grains", Job.status == "done"))
+    return list(session.execute(queued.union(waiting)).scalars().all())
+
+
+def assemblies_waiting_for(session: Session, job_id: str) -> list[str]:
+    """Ids of assemblies waiting for the grains of one generation job."""
+    return list(session.execute(select(Assembly.id).where(
+        Assembly.status == "waiting_for_grains", Assembly.generation_job_id == job_id)).scalars().all())
+
+
+def job_batches(session: Session, job_id: str) -> list[JobBatch]:
+    """A job's batches in index order."""
+    return list(session.execute(select(JobBatch).where(JobBatch.job_id == job_id)
+                                .order_by(JobBatch.batch_index)).scalars().all())
+
+
+def mark_job_failed(session: Session, job_id: str, error: str) -> None:
+    """Fail a job and its unfinished batches (e.g. its model vanished)."""
+    session.execute(update(JobBatch).where(JobBatch.job_id == job_id, JobBatch.status != "done")
+                    .values(status="failed", error=error[:4000]))
+    job = _lock_job(session, job_id)
+    if job is not None:
+        job.error = error[:4000]
+        _refresh_job(session, job)

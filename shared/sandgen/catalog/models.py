@@ -1,0 +1,148 @@
+"""SQLAlchemy 2 models of the catalog: grains, generation jobs and their batches, assemblies, API keys.
+
+The database is the source of truth for all work: a job's batches are rows, so any worker (or a
+restarted one) can tell which batches are unfinished without asking the broker.
+"""
+
+from __future__ import annotations
+
+import uuid
+from datetime import datetime, timezone
+
+from sqlalchemy import (
+    JSON,
+    BigInteger,
+    Boolean,
+    DateTime,
+    Float,
+    ForeignKey,
+    Index,
+    Integer,
+    LargeBinary,
+    String,
+    Text,
+    UniqueConstraint,
+)
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
+
+JOB_STATUSES = ("queued", "running", "done", "failed")
+BATCH_STATUSES = ("pending", "running", "done", "failed")
+ASSEMBLY_STATUSES = ("queued", "waiting_for_grains", "running", "done", "failed")
+
+
+def new_id() -> str:
+    """A fresh row id: a UUID4 as 36-character text."""
+    return str(uuid.uuid4())
+
+
+def utcnow() -> datetime:
+    return datetime.now(timezone.utc)
+
+
+class Base(DeclarativeBase):
+    pass
+
+
+class Job(Base):
+    """A generation job: N grains of one model, split into batches of at most 128."""
+
+    __tablename__ = "jobs"
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
+    kind: Mapped[str] = mapped_column(String(32), default="generation")
+    status: Mapped[str] = mapped_column(String(16), default="queued", index=True)
+    params: Mapped[dict] = mapped_column(JSON, default=dict)
+    model_version: Mapped[str] = mapped_column(String(128))
+    n_requested: Mapped[int] = mapped_column(Integer)
+    n_done: Mapped[int] = mapped_column(Integer, default=0)
+    n_batches: Mapped[int] = mapped_column(Integer)
+    batches_done: Mapped[int] = mapped_column(Integer, default=0)
+    batches_failed: Mapped[int] = mapped_column(Integer, default=0)
+    progress: Mapped[float] = mapped_column(Float, default=0.0)
+    error: Mapped[str | None] = mapped_column(Text, nullable=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    started_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+    finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+
+
+class JobBatch(Base):
+    """One batch task of a job: its grains are inserted in one transaction, once."""
+
+    __tablename__ = "job_batches"
+
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id", ondelete="CASCADE"), primary_key=True)
+    batch_index: Mapped[int] = mapped_column(Integer, primary_key=True)
+    n: Mapped[int] = mapped_column(Integer)
+    seed: Mapped[int] = mapped_column(BigInteger)
+    status: Mapped[str] = mapped_column(String(16), default="pending")
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    error: Mapped[str | None] = mapped_column(Text, nullable=True)
+    worker: Mapped[str | None] = mapped_column(String(255), nullable=True)
+    started_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+    finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+
+    __table_args__ = (Index("ix_job_batches_status", "status"),)
+
+
+class Grain(Base):
+    """One catalogued grain: its measures and its mesh (zlib-compressed binary PLY, mm)."""
+
+    __tablename__ = "grains"
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
+    model_version: Mapped[str] = mapped_column(String(128))
+    job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), nullable=True)
+    batch_index: Mapped[int] = mapped_column(Integer)
+    sample_index: Mapped[int] = mapped_column(Integer)
+    seed: Mapped[int] = mapped_column(BigInteger)
+    d: Mapped[float] = mapped_column(Float)
+    c: Mapped[float] = mapped_column(Float)
+    f: Mapped[float] = mapped_column(Float)
+    e: Mapped[float] = mapped_column(Float)
+    volume: Mapped[float] = mapped_column(Float)
+    area: Mapped[float] = mapped_column(Float)
+    watertight: Mapped[bool] = mapped_column(Boolean)
+    n_vertices: Mapped[int] = mapped_column(Integer)
+    mesh: Mapped[bytes] = mapped_column(LargeBinary, deferred=True)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+    __table_args__ = (
+        UniqueConstraint("job_id", "batch_index", "sample_index", name="uq_grains_job_batch_sample"),
+        # D range + C/F/E region: an index on D carrying C, F, E (covering on PostgreSQL),
+        # with the id for keyset pagination in D order.
+        Index("ix_grains_d", "d", "id", postgresql_include=["c", "f", "e"]),
+        Index("ix_grains_model_d", "model_version", "d", "id"),
+        Index("ix_grains_c", "c"),
+    )
+
+
+class Assembly(Base):
+    """A granular assembly request (deposition in Blender, owned by sandgen.assembly)."""
+
+    __tablename__ = "assemblies"
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
+    status: Mapped[str] = mapped_column(String(24), default="queued", index=True)
+    progress: Mapped[float] = mapped_column(Float, default=0.0)
+    params: Mapped[dict] = mapped_column(JSON, default=dict)
+    metrics: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    bundle_path: Mapped[str | None] = mapped_column(String(1024), nullable=True)
+    error: Mapped[str | None] = mapped_column(Text, nullable=True)
+    generation_job_id: Mapped[str | None] = mapped_column(
+        ForeignKey("jobs.id", ondelete="SET NULL"), nullable=True, index=True
+    )
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, onupdate=utcnow)
+
+
+class ApiKey(Base):
+    """An API key (its SHA-256 hash only); used by the API's auth (reliability area)."""
+
+    __tablename__ = "api_keys"
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
+    name: Mapped[str] = mapped_column(String(255))
+    key_hash: Mapped[str] = mapped_column(String(64), unique=True)
+    revoked: Mapped[bool] = mapped_column(Boolean, default=False)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)

@@ -1,0 +1,191 @@
+"""Read queries of the grain catalog: filters (D range, C/F/E region), keyset pages, statistics."""
+
+from __future__ import annotations
+
+import base64
+import json
+from dataclasses import dataclass, fields
+
+import numpy as np
+from sqlalchemy import Select, and_, func, or_, select
+from sqlalchemy.orm import Session
+
+from sandgen.catalog.models import Grain
+
+#: Columns of a grain listing (everything but the mesh), in CSV order.
+LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed",
+                   "d", "c", "f", "e", "volume", "area", "watertight", "n_vertices", "created_at")
+MAX_PAGE = 1000
+
+
+class FilterError(ValueError):
+    """A filter that cannot select anything sensible; the message says which bound and why."""
+
+
+@dataclass(frozen=True)
+class GrainFilter:
+    """Which grains: D in [d_min, d_max] mm, C/F/E in their ranges, of one model version and/or job.
+
+    Every bound is inclusive and optional (None = open).
+    """
+
+    d_min: float | None = None
+    d_max: float | None = None
+    c_min: float | None = None
+    c_max: float | None = None
+    f_min: float | None = None
+    f_max: float | None = None
+    e_min: float | None = None
+    e_max: float | None = None
+    model: str | None = None
+    job: str | None = None
+
+    def validate(self) -> "GrainFilter":
+        """Raise FilterError for lo > hi, a negative D, or C/F/E outside [0, 1]; return self."""
+        for axis in ("d", "c", "f", "e"):
+            lo, hi = getattr(self, f"{axis}_min"), getattr(self, f"{axis}_max")
+            for name, v in ((f"{axis}_min", lo), (f"{axis}_max", hi)):
+                if v is None:
+                    continue
+                if not np.isfinite(v):
+                    raise FilterError(f"{name} must be a finite number")
+                if axis == "d" and v < 0:
+                    raise FilterError(f"{name} must be >= 0 (mm), got {v}")
+                if axis != "d" and not 0.0 <= v <= 1.0:
+                    raise FilterError(f"{name} must lie in [0, 1], got {v}")
+            if lo is not None and hi is not None and lo > hi:
+                raise FilterError(f"{axis}_min ({lo}) is greater than {axis}_max ({hi})")
+        return self
+
+    def as_params(self) -> dict:
+        """The filter as query parameters (set bounds only)."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if getattr(self, f.name) is not None}
+
+
+def parse_cfe(text: str) -> dict[str, float | None]:
+    """Parse the compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI` (empty side = open).
+
+    Examples: `0.3:0.6,:0.4,0.1:` means C in [0.3, 0.6], F <= 0.4, E >= 0.1; `0.4:,,` means C >= 0.4.
+
+    Returns
+    -------
+    dict with c_min, c_max, f_min, f_max, e_min, e_max (None where open).
+
+    Raises
+    ------
+    FilterError when the text is not three comma-separated ranges of numbers.
+    """
+    parts = text.split(",")
+    if len(parts) != 3:
+        raise FilterError(f"cfe must be three comma-separated ranges C,F,E like '0.3:0.6,:0.4,0.1:', got {text!r}")
+    out: dict[str, float | None] = {}
+    for axis, part in zip("cfe", parts):
+        part = part.strip()
+        if part and ":" not in part:
+            raise FilterError(f"cfe range for {axis.upper()} must be LO:HI (either side may be empty), got {part!r}")
+        lo, _, hi = part.partition(":")
+        for key, value in ((f"{axis}_min", lo.strip()), (f"{axis}_max", hi.strip())):
+            try:
+                out[key] = float(value) if value else None
+            except ValueError:
+                raise FilterError(f"cfe bound {key} is not a number: {value!r}") from None
+    return out
+
+
+def where(stmt: Select, flt: GrainFilter) -> Select:
+    """Add the filter's clauses to a select over Grain."""
+    bounds = [
+        (Grain.d, flt.d_min, flt.d_max),
+        (Grain.c, flt.c_min, flt.c_max),
+        (Grain.f, flt.f_min, flt.f_max),
+        (Grain.e, flt.e_min, flt.e_max),
+    ]
+    for col, lo, hi in bounds:
+        if lo is not None:
+            stmt = stmt.where(col >= lo)
+        if hi is not None:
+            stmt = stmt.where(col <= hi)
+    if flt.model is not None:
+        stmt = stmt.where(Grain.model_version == flt.model)
+    if flt.job is not None:
+        stmt = stmt.where(Grain.job_id == flt.job)
+    return stmt
+
+
+def encode_cursor(d: float, grain_id: str) -> str:
+    """Opaque cursor after the grain (d, id) in D order."""
+    return base64.urlsafe_b64encode(json.dumps([d, grain_id]).encode()).decode().rstrip("=")
+
+
+def decode_cursor(cursor: str) -> tuple[float, str]:
+    """Inverse of encode_cursor; FilterError on a malformed cursor."""
+    try:
+        raw = base64.urlsafe_b64decode(cursor + "=" * (-len(cursor) % 4))
+        d, grain_id = json.loads(raw)
+        return float(d), str(grain_id)
+    except Exception:
+        raise FilterError("cursor is not one returned by this API") from None
+
+
+def list_grains(
+    session: Session, flt: GrainFilter, limit: int = 100, cursor: str | None = None, descending: bool = False
+) -> tuple[list, str | None]:
+    """One page of grains in D order (ties broken by id), keyset-paginated.
+
+    Parameters
+    ----------
+    flt : the filter; limit : page size in [1, MAX_PAGE]; cursor : from the previous page, or None;
+    descending : largest D first.
+
+    Returns
+    -------
+    (rows with the LISTING_COLUMNS attributes, next cursor or None on the last page).
+    """
+    cols = [getattr(Grain, name) for name in LISTING_COLUMNS]
+    stmt = where(select(*cols), flt)
+    if cursor is not None:
+        d, gid = decode_cursor(cursor)
+        if descending:
+            stmt = stmt.where(or_(Grain.d < d, and_(Grain.d == d, Grain.id < gid)))
+        else:
+            stmt = stmt.where(or_(Grain.d > d, and_(Grain.d == d, Grain.id > gid)))
+    order = (Grain.d.desc(), Grain.id.desc()) if descending else (Grain.d.asc(), Grain.id.asc())
+    rows = session.execute(stmt.order_by(*order).limit(limit + 1)).all()
+    more = len(rows) > limit
+    rows = rows[:limit]
+    return rows, (encode_cursor(rows[-1].d, rows[-1].id) if more else None)
+
+
+def count_grains(session: Session, flt: GrainFilter) -> int:
+    """Number of grains matching the filter."""
+    return int(session.execute(where(select(func.count()).select_from(Grain), flt)).scalar_one())
+
+
+def measures(session: Session, flt: GrainFilter) -> dict[str, np.ndarray]:
+    """D, C, F, E of every grain matching the filter, as (N,) float64 arrays (D in mm)."""
+    rows = session.execute(where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)).all()
+    a = np.asarray(rows, dtype=np.float64).reshape(-1, 4)
+    return {"D": a[:, 0], "C": a[:, 1], "F": a[:, 2], "E": a[:, 3]}
+
+
+def filtered_stats(session: Session, flt: GrainFilter) -> dict:
+    """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary).
+
+    Returns
+    -------
+    {"count": N, "size": {...} or None, "shape": {...} or None} (None when no grain matches).
+    """
+    from sandgen.geometry.stats import summary
+
+    m = measures(session, flt)
+    if len(m["D"]) == 0:
+        return {"count": 0, "size": None, "shape": None}
+    return summary(m["D"], m["C"], m["F"], m["E"])
+
+
+def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain | None:
+    """One grain by id (its mesh loaded only when asked)."""
+    from sqlalchemy.orm import undefer
+
+    opts = [undefer(Grain.mesh)] if with_mesh else []
+    return session.get(Grain, grain_id, options=opts)

@@ -1,0 +1,100 @@
+"""Settings of the whole product, read from the environment (one pydantic-settings class).
+
+Environment variables carry no prefix: `DATABASE_URL`, `CELERY_BROKER_URL`, `SANDGEN_MODEL_DIR`, ...
+
+Embedded default: with neither `DATABASE_URL` nor `CELERY_BROKER_URL` set, the catalog is a SQLite
+file under `SANDGEN_DATA_DIR` and the API process runs an in-process worker (a spawned child).
+Service mode: `DATABASE_URL` (PostgreSQL via psycopg) and `CELERY_BROKER_URL` (Redis).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from sandgen.paths import DEFAULT_MODEL_DIR
+
+#: Most grains one `POST /grains:generate` may ask for (documented in the README and the API).
+MAX_GENERATE_N = 10_000
+#: Most grains of one batch task.
+MAX_BATCH_SIZE = 128
+
+
+class Settings(BaseSettings):
+    """Every setting of sandgen; build with `Settings()` (environment) or keyword overrides."""
+
+    model_config = SettingsConfigDict(env_prefix="", extra="ignore", case_sensitive=False)
+
+    database_url: str | None = Field(
+        default=None, description="SQLAlchemy URL; unset = SQLite file in data_dir (embedded default)."
+    )
+    celery_broker_url: str | None = Field(
+        default=None, description="Celery broker (Redis) URL; unset = in-process embedded worker."
+    )
+    sandgen_data_dir: Path = Field(
+        default=Path.home() / ".sandgen", description="Folder of the embedded SQLite catalog and bundles."
+    )
+    sandgen_model_dir: Path = Field(default=DEFAULT_MODEL_DIR, description="Default model directory.")
+    sandgen_models_dir: Path | None = Field(
+        default=None,
+        description="Folder whose sub-folders are the models a request may name; default: parent of the model dir.",
+    )
+    sandgen_backend: Literal["onnx", "torch"] = Field(default="onnx", description="Default sampling backend.")
+    sandgen_batch_size: int = Field(default=MAX_BATCH_SIZE, ge=1, le=MAX_BATCH_SIZE)
+    sandgen_max_generate: int = Field(default=MAX_GENERATE_N, ge=1, le=MAX_GENERATE_N)
+    sandgen_task_retries: int = Field(default=3, ge=0, description="Retries of a failed batch task.")
+    sandgen_retry_backoff_s: float = Field(default=2.0, ge=0, description="First retry delay; doubles each retry.")
+    sandgen_poll_s: float = Field(default=0.5, gt=0, description="Embedded worker: seconds between catalog polls.")
+    sandgen_embedded_worker: bool = Field(
+        default=True, description="Embedded mode only: start the in-process worker with the API."
+    )
+    sandgen_threads: int = Field(default=1, ge=1, description="Compute threads of one worker process.")
+    sandgen_generation_queue: str = "generation"
+    sandgen_deposition_queue: str = "deposition"
+    sandgen_host: str = "127.0.0.1"
+    sandgen_port: int = 8000
+
+    @property
+    def embedded(self) -> bool:
+        """True when no broker is configured: jobs run in a child of the API process."""
+        return not self.celery_broker_url
+
+    @property
+    def catalog_url(self) -> str:
+        """The database URL in force (the embedded SQLite file when DATABASE_URL is unset)."""
+        if self.database_url:
+            url = self.database_url
+            if url.startswith("postgresql://") or url.startswith("postgres://"):
+                url = "postgresql+psycopg://" + url.split("://", 1)[1]
+            return url
+        return f"sqlite:///{(self.sandgen_data_dir / 'catalog.sqlite').resolve()}"
+
+    @property
+    def models_dir(self) -> Path:
+        """Folder of named models (`model=NAME` in a generation request)."""
+        return self.sandgen_models_dir or self.sandgen_model_dir.parent
+
+    @property
+    def bundles_dir(self) -> Path:
+        """Folder where assembly bundles are written."""
+        return self.sandgen_data_dir / "bundles"
+
+    def resolve_model(self, name: str | None) -> Path:
+        """Model directory for a request's `model` (None = the default model).
+
+        Raises
+        ------
+        ValueError when no model of that name exists (no model.json).
+        """
+        if name is None:
+            path = self.sandgen_model_dir
+        else:
+            if not name or "/" in name or "\\" in name or name.startswith("."):
+                raise ValueError(f"unknown model {name!r}")
+            path = self.sandgen_model_dir if name == self.sandgen_model_dir.name else self.models_dir / name
+        if not (path / "model.json").is_file():
+            raise ValueError(f"unknown model {name!r}" if name else f"no model at {path} (set SANDGEN_MODEL_DIR)")
+        return path
