@@ -136,13 +136,5 @@ class Assembly(Base):
     updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, onupdate=utcnow)
 
 
-class ApiKey(Base):
-    """An API key (its SHA-256 hash only); used by the API's auth (reliability area)."""
-
-    __tablename__ = "api_keys"
-
-    id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
-    name: Mapped[str] = mapped_column(String(255))
-    key_hash: Mapped[str] = mapped_column(String(64), unique=True)
-    revoked: Mapped[bool] = mapped_column(Boolean, default=False)
-    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+# Access control tables (API keys, job owners) live in their own module on the same Base.
+from sandgen.catalog.keys_model import ApiKey, JobOwner  # noqa: E402,F401
