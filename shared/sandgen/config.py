@@ -56,6 +56,17 @@ class Settings(BaseSettings):
     sandgen_deposition_queue: str = "deposition"
     sandgen_host: str = "127.0.0.1"
     sandgen_port: int = 8000
+    # Access control and limits (sandgen.security; the README's service-mode section lists them).
+    sandgen_require_keys: bool | None = Field(
+        default=None, description="API keys on mutating routes; unset = required unless embedded on loopback.")
+    sandgen_keys_for_reads: bool = Field(default=False, description="Also require a 'read' key on GET routes.")
+    sandgen_rate_limit_per_minute: int = Field(default=120, ge=1, description="Requests per minute per key.")
+    sandgen_max_queued_grains: int = Field(default=20_000, ge=1, description="Grains queued at once per key.")
+    sandgen_redis_url: str | None = Field(
+        default=None, description="Redis of the rate limiter; unset = CELERY_BROKER_URL; neither = no rate limit.")
+    sandgen_cors_origins: str = Field(default="", description="Comma-separated CORS origins; empty = no CORS.")
+    sandgen_allowed_hosts: str = Field(default="*", description="Comma-separated accepted Host headers; * = any.")
+    sandgen_max_body_bytes: int = Field(default=65_536, ge=1024, description="Largest request body (413 above).")
 
     @property
     def embedded(self) -> bool:
