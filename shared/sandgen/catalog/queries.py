@@ -21,6 +21,10 @@ MAX_PAGE = 1000
 class FilterError(ValueError):
     """A filter that cannot select anything sensible; the message says which bound and why."""
 
+    def __init__(self, message: str, field: str):
+        super().__init__(message)
+        self.field = field
+
 
 @dataclass(frozen=True)
 class GrainFilter:
@@ -48,13 +52,13 @@ class GrainFilter:
                 if v is None:
                     continue
                 if not np.isfinite(v):
-                    raise FilterError(f"{name} must be a finite number")
+                    raise FilterError(f"{name} must be a finite number", name)
                 if axis == "d" and v < 0:
-                    raise FilterError(f"{name} must be >= 0 (mm), got {v}")
+                    raise FilterError(f"{name} must be >= 0 (mm), got {v}", name)
                 if axis != "d" and not 0.0 <= v <= 1.0:
-                    raise FilterError(f"{name} must lie in [0, 1], got {v}")
+                    raise FilterError(f"{name} must lie in [0, 1], got {v}", name)
             if lo is not None and hi is not None and lo > hi:
-                raise FilterError(f"{axis}_min ({lo}) is greater than {axis}_max ({hi})")
+                raise FilterError(f"{axis}_min ({lo}) is greater than {axis}_max ({hi})", f"{axis}_min")
         return self
 
     def as_params(self) -> dict:
@@ -77,18 +81,18 @@ def parse_cfe(text: str) -> dict[str, float | None]:
     """
     parts = text.split(",")
     if len(parts) != 3:
-        raise FilterError(f"cfe must be three comma-separated ranges C,F,E like '0.3:0.6,:0.4,0.1:', got {text!r}")
+        raise FilterError(f"cfe must be three comma-separated ranges C,F,E like '0.3:0.6,:0.4,0.1:', got {text!r}", "cfe")
     out: dict[str, float | None] = {}
     for axis, part in zip("cfe", parts):
         part = part.strip()
         if part and ":" not in part:
-            raise FilterError(f"cfe range for {axis.upper()} must be LO:HI (either side may be empty), got {part!r}")
+            raise FilterError(f"cfe range for {axis.upper()} must be LO:HI (either side may be empty), got {part!r}", "cfe")
         lo, _, hi = part.partition(":")
         for key, value in ((f"{axis}_min", lo.strip()), (f"{axis}_max", hi.strip())):
             try:
                 out[key] = float(value) if value else None
             except ValueError:
-                raise FilterError(f"cfe bound {key} is not a number: {value!r}") from None
+                raise FilterError(f"cfe bound {key} is not a number: {value!r}", "cfe") from None
     return out
 
 
@@ -124,7 +128,7 @@ def decode_cursor(cursor: str) -> tuple[float, str]:
         d, grain_id = json.loads(raw)
         return float(d), str(grain_id)
     except Exception:
-        raise FilterError("cursor is not one returned by this API") from None
+        raise FilterError("cursor is not one returned by this API", "cursor") from None
 
 
 def list_grains(

@@ -1,0 +1,73 @@
+"""FastAPI dependencies: settings, catalog sessions, the work dispatcher, the grain filter."""
+
+from __future__ import annotations
+
+from typing import Annotated, Iterator
+
+from fastapi import Depends, HTTPException, Query, Request
+from sqlalchemy.orm import Session
+
+from sandgen.catalog.queries import FilterError, GrainFilter, parse_cfe
+from sandgen.config import Settings
+
+
+def get_settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def get_session(request: Request) -> Iterator[Session]:
+    """A catalog session for one request (the route commits what it writes)."""
+    with request.app.state.sessionmaker() as session:
+        yield session
+
+
+def get_dispatcher(request: Request):
+    """services.worker.dispatch.Dispatcher of the app's mode."""
+    return request.app.state.dispatcher
+
+
+def unprocessable(field: str, message: str, where: str = "query") -> HTTPException:
+    """A 422 shaped like FastAPI's own validation errors."""
+    return HTTPException(status_code=422, detail=[{"loc": [where, field], "msg": message, "type": "value_error"}])
+
+
+CFE_HELP = (
+    "Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty side is open, e.g. "
+    "`0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either cfe or c_/f_/e_ bounds."
+)
+
+
+def grain_filter(
+    d_min: Annotated[float | None, Query(ge=0, description="Smallest D, mm (inclusive).")] = None,
+    d_max: Annotated[float | None, Query(ge=0, description="Largest D, mm (inclusive).")] = None,
+    c_min: Annotated[float | None, Query(ge=0, le=1)] = None,
+    c_max: Annotated[float | None, Query(ge=0, le=1)] = None,
+    f_min: Annotated[float | None, Query(ge=0, le=1)] = None,
+    f_max: Annotated[float | None, Query(ge=0, le=1)] = None,
+    e_min: Annotated[float | None, Query(ge=0, le=1)] = None,
+    e_max: Annotated[float | None, Query(ge=0, le=1)] = None,
+    cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP)] = None,
+    model: Annotated[str | None, Query(max_length=128, description="Model version.")] = None,
+    job: Annotated[str | None, Query(max_length=36, description="Generation job id.")] = None,
+) -> GrainFilter:
+    """The grain filter of a query string; 422 for inverted ranges or a malformed cfe."""
+    bounds = dict(c_min=c_min, c_max=c_max, f_min=f_min, f_max=f_max, e_min=e_min, e_max=e_max)
+    if cfe is not None:
+        given = [k for k, v in bounds.items() if v is not None]
+        if given:
+            raise unprocessable("cfe", f"give either cfe or {', '.join(given)}, not both")
+        try:
+            bounds = parse_cfe(cfe)
+        except FilterError as exc:
+            raise unprocessable(exc.field, str(exc)) from None
+    flt = GrainFilter(d_min=d_min, d_max=d_max, model=model, job=job, **bounds)
+    try:
+        return flt.validate()
+    except FilterError as exc:
+        raise unprocessable("cfe" if cfe is not None and exc.field[0] != "d" else exc.field, str(exc)) from None
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+SessionDep = Annotated[Session, Depends(get_session)]
+FilterDep = Annotated[GrainFilter, Depends(grain_filter)]
+DispatcherDep = Annotated[object, Depends(get_dispatcher)]

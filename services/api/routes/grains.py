@@ -1,0 +1,126 @@
+"""Grain routes: generate, list and filter, one grain, its mesh, statistics of a filtered set."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import secrets
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Query, Request, Response
+from fastapi.responses import JSONResponse
+
+from sandgen.catalog import jobs, queries
+from sandgen.catalog.queries import MAX_PAGE, FilterError
+from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
+from services.api.routes.jobs import job_out
+from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
+
+router = APIRouter(tags=["grains"])
+
+MESH_MEDIA = {"stl": "model/stl", "ply": "application/x-ply", "obj": "model/obj"}
+CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D", "C", "F", "E",
+               "volume", "area", "watertight", "n_vertices", "created_at")
+
+
+def grain_out(row, request: Request) -> GrainOut:
+    """A catalog row (Grain or listing row) as the API's grain."""
+    return GrainOut(
+        id=row.id, model_version=row.model_version, job_id=row.job_id, batch_index=row.batch_index,
+        sample_index=row.sample_index, seed=row.seed, D=row.d, C=row.c, F=row.f, E=row.e,
+        volume=row.volume, area=row.area, watertight=row.watertight, n_vertices=row.n_vertices,
+        created_at=row.created_at, mesh_url=str(request.url_for("grain_mesh", grain_id=row.id)),
+    )
+
+
+@router.post("/grains:generate", status_code=202, response_model=JobOut, operation_id="generate_grains",
+             responses={422: {"description": "Invalid request (n out of range, unknown model, ...)"}})
+def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
+             settings: SettingsDep, dispatcher: DispatcherDep) -> JobOut:
+    """Queue a generation job of `n` grains (202); poll the returned job URL."""
+    from sandgen.runtime.pipeline import batch_seed
+
+    if body.n > settings.sandgen_max_generate:
+        raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
+    try:
+        model_dir = settings.resolve_model(body.model)
+    except ValueError as exc:
+        raise unprocessable("model", str(exc), "body") from None
+    card = json.loads((model_dir / "model.json").read_text())
+    seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
+    params = body.model_dump() | {"seed": seed}
+    n_batches = len(jobs.batch_sizes(body.n, settings.sandgen_batch_size))
+    job = jobs.create_generation_job(session, body.n, params, str(card.get("version", model_dir.name)),
+                                     settings.sandgen_batch_size, [batch_seed(seed, i) for i in range(n_batches)])
+    session.commit()
+    dispatcher.submit_generation(job.id)
+    out = job_out(session, job, request)
+    response.headers["Location"] = out.url
+    return out
+
+
+@router.get("/grains", response_model=GrainPage, operation_id="list_grains",
+            responses={200: {"content": {"text/csv": {"schema": {"type": "string"}}},
+                             "description": "A page of grains (JSON, or CSV with format=csv)."}})
+def list_grains(
+    request: Request, session: SessionDep, flt: FilterDep,
+    limit: Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"Page size, 1 to {MAX_PAGE}.")] = 100,
+    cursor: Annotated[str | None, Query(max_length=512, description="next_cursor of the previous page.")] = None,
+    order: Annotated[Literal["asc", "desc"], Query(description="Sort by D.")] = "asc",
+    format: Annotated[Literal["json", "csv"], Query(description="Response format.")] = "json",
+):
+    """Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+
+    CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
+    """
+    try:
+        rows, next_cursor = queries.list_grains(session, flt, limit, cursor, descending=order == "desc")
+    except FilterError as exc:
+        raise unprocessable(exc.field, str(exc)) from None
+    items = [grain_out(r, request) for r in rows]
+    if format == "csv":
+        buf = io.StringIO()
+        writer = csv.writer(buf, lineterminator="\n")
+        writer.writerow(CSV_COLUMNS)
+        for g in items:
+            d = g.model_dump(mode="json")
+            writer.writerow([d[c] for c in CSV_COLUMNS])
+        headers = {"X-Next-Cursor": next_cursor} if next_cursor else {}
+        return Response(buf.getvalue(), media_type="text/csv", headers=headers)
+    return GrainPage(items=items, next_cursor=next_cursor)
+
+
+@router.get("/grains/{grain_id}", response_model=GrainOut, operation_id="get_grain",
+            responses={404: {"description": "No such grain"}})
+def get_grain(grain_id: str, request: Request, session: SessionDep):
+    """One grain's measures and provenance."""
+    grain = queries.get_grain(session, grain_id)
+    if grain is None:
+        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+    return grain_out(grain, request)
+
+
+@router.get("/grains/{grain_id}/mesh", name="grain_mesh", operation_id="get_grain_mesh",
+            response_class=Response,
+            responses={200: {"content": {m: {"schema": {"type": "string", "format": "binary"}}
+                                         for m in MESH_MEDIA.values()}, "description": "The mesh file, mm."},
+                       404: {"description": "No such grain"}})
+def grain_mesh(grain_id: str, session: SessionDep,
+               format: Annotated[Literal["stl", "ply", "obj"], Query(description="Mesh file format.")] = "stl"):
+    """The grain's mesh in mm (binary STL, binary PLY or OBJ)."""
+    from sandgen.catalog.storage import decode_mesh
+    from sandgen.geometry.io import mesh_bytes
+
+    grain = queries.get_grain(session, grain_id, with_mesh=True)
+    if grain is None:
+        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+    vertices, faces = decode_mesh(grain.mesh)
+    return Response(mesh_bytes(vertices, faces, format), media_type=MESH_MEDIA[format],
+                    headers={"Content-Disposition": f'attachment; filename="{grain_id}.{format}"'})
+
+
+@router.get("/stats", response_model=StatsOut, operation_id="get_stats", tags=["stats"])
+def stats(session: SessionDep, flt: FilterDep) -> StatsOut:
+    """The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered grains."""
+    return StatsOut(**queries.filtered_stats(session, flt))

@@ -1,0 +1,137 @@
+"""Request and response schemas of the HTTP API (lengths in mm)."""
+
+from __future__ import annotations
+
+from datetime import datetime, timezone
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from sandgen.config import MAX_GENERATE_N
+
+MAX_STEPS = 1000
+
+
+def _utc(value: datetime | None) -> datetime | None:
+    """SQLite hands back naive datetimes: they are UTC."""
+    if value is not None and value.tzinfo is None:
+        return value.replace(tzinfo=timezone.utc)
+    return value
+
+
+class GenerateRequest(BaseModel):
+    """Ask for n new grains of a model; they are generated, meshed, measured and catalogued."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    n: int = Field(ge=1, le=MAX_GENERATE_N, description=f"Number of grains, 1 to {MAX_GENERATE_N}.")
+    seed: int | None = Field(default=None, ge=0, le=2**31 - 1, description="Job seed (random when omitted).")
+    steps: int | None = Field(default=None, ge=1, le=MAX_STEPS, description="Denoising steps (model default when omitted).")
+    sampler: str | None = Field(default=None, max_length=32, description="Sampler name (model default when omitted).")
+    backend: Literal["onnx", "torch"] | None = Field(default=None, description="Inference backend (default onnx).")
+    model: str | None = Field(default=None, max_length=128, description="Model name (default: the served model).")
+
+
+class BatchCounts(BaseModel):
+    total: int
+    done: int
+    failed: int
+
+
+class JobOut(BaseModel):
+    """A generation job: status, progress (grains done / requested), counts, error."""
+
+    id: str
+    kind: str
+    status: Literal["queued", "running", "done", "failed"]
+    model_version: str
+    params: dict
+    n_requested: int
+    n_done: int
+    progress: float = Field(description="Grains done / grains requested, 0 to 1.")
+    batches: BatchCounts
+    error: str | None
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+    url: str = Field(description="This job's URL.")
+    grains_url: str = Field(description="URL of the job's grains.")
+
+    _utc = field_validator("created_at", "started_at", "finished_at")(lambda cls, v: _utc(v))
+
+
+class GrainOut(BaseModel):
+    """One catalogued grain: size D (mm, minimum bounding sphere diameter), shape C/F/E, provenance."""
+
+    id: str
+    model_version: str
+    job_id: str | None
+    batch_index: int
+    sample_index: int
+    seed: int
+    D: float = Field(description="Grain size, mm.")
+    C: float = Field(description="Compactness f3/f1.")
+    F: float = Field(description="Flatness (f1-f2)/f1.")
+    E: float = Field(description="Elongation (f2-f3)/f1.")
+    volume: float = Field(description="mm^3")
+    area: float = Field(description="mm^2")
+    watertight: bool
+    n_vertices: int
+    created_at: datetime
+    mesh_url: str
+
+    _utc = field_validator("created_at")(lambda cls, v: _utc(v))
+
+
+class GrainPage(BaseModel):
+    """One page of grains in D order; pass next_cursor as `cursor` for the next page (null: last page)."""
+
+    items: list[GrainOut]
+    next_cursor: str | None
+
+
+class SizeStats(BaseModel):
+    """Gradation of the set (mm; Cu, Cc dimensionless), keys as the paper's table."""
+
+    D10: float
+    D30: float
+    D60: float
+    Cu: float
+    Cc: float
+    mean: float
+    median: float
+    std: float
+    min: float
+    max: float
+
+
+class ShapeStats(BaseModel):
+    C_mean: float
+    F_mean: float
+    E_mean: float
+    C_median: float
+    F_median: float
+    E_median: float
+    C_std: float
+    F_std: float
+    E_std: float
+
+
+class StatsOut(BaseModel):
+    """The paper's size and shape table for the filtered grains (size and shape null when count is 0)."""
+
+    count: int
+    size: SizeStats | None
+    shape: ShapeStats | None
+
+
+class Health(BaseModel):
+    status: Literal["ok"]
+
+
+class Ready(BaseModel):
+    """Readiness: every check is 'ok' or the reason it failed."""
+
+    status: Literal["ready", "not_ready"]
+    mode: Literal["embedded", "service"]
+    checks: dict[str, str]

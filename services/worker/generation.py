@@ -1,0 +1,90 @@
+"""One generation batch, start to finish: sample, mesh, measure, insert (plain functions).
+
+Called by the Celery task `sandgen.generate_batch` and by the embedded worker; must run on the main
+thread of its process (PyMeshLab meshing).
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+from functools import lru_cache
+from pathlib import Path
+
+from sqlalchemy.exc import IntegrityError
+
+from sandgen.catalog import jobs
+from sandgen.catalog.db import session_scope
+from sandgen.catalog.models import Job
+from sandgen.config import Settings
+
+WORKER_NAME = f"{socket.gethostname()}:{os.getpid()}"
+
+
+@lru_cache(maxsize=4)
+def _sampler(model_dir: str, backend: str):
+    """One loaded sampler per (model, backend) and process, kept between batches."""
+    from sandgen.runtime import load_sampler
+
+    return load_sampler(Path(model_dir), backend=backend)
+
+
+def sample_batch(settings: Settings, params: dict, n: int, seed: int) -> list[jobs.GrainRecord]:
+    """Generate, mesh and measure n grains of one batch.
+
+    Parameters
+    ----------
+    params : the job's stored request (model, backend, steps, sampler); seed : the batch seed.
+
+    Returns
+    -------
+    n GrainRecords (mesh in mm), sample_index 0..n-1.
+    """
+    from sandgen.runtime import pipeline
+
+    model_dir = settings.resolve_model(params.get("model"))
+    sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend)
+    grains = pipeline.make_grains(sampler, n, seed, steps=params.get("steps"), sampler_name=params.get("sampler"))
+    return [jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains]
+
+
+def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
+    """Run one batch of a job; idempotent on (job, batch).
+
+    Returns
+    -------
+    Grains inserted, or None when the batch was already done (a duplicate delivery).
+
+    Raises
+    ------
+    Whatever generation raised; the batch is then left `running` for the caller to fail or retry
+    (see record_failure).
+    """
+    with session_scope(settings) as s:
+        batch = jobs.start_batch(s, job_id, batch_index, WORKER_NAME)
+        if batch is None:
+            return None
+        job = s.get(Job, job_id)
+        params, n, seed = dict(job.params), batch.n, batch.seed
+    records = sample_batch(settings, params, n, seed)
+    try:
+        with session_scope(settings) as s:
+            inserted = jobs.complete_batch(s, job_id, batch_index, records)
+    except IntegrityError as exc:  # a concurrent run of the same batch committed first
+        if jobs.insert_is_duplicate(exc):
+            return None
+        raise
+    return len(records) if inserted else None
+
+
+def record_failure(settings: Settings, job_id: str, batch_index: int, error: BaseException, final: bool) -> None:
+    """Write a batch error to the catalog; final = no retry left (the batch and so the job fail)."""
+    with session_scope(settings) as s:
+        jobs.fail_batch(s, job_id, batch_index, f"{type(error).__name__}: {error}", final)
+
+
+def job_finished(settings: Settings, job_id: str) -> bool:
+    """True when the job is done or failed."""
+    with session_scope(settings) as s:
+        job = s.get(Job, job_id)
+        return job is not None and job.status in ("done", "failed")
