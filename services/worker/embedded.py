@@ -11,6 +11,7 @@ from __future__ import annotations
 import logging
 import multiprocessing as mp
 import os
+import signal
 import threading
 import time
 
@@ -73,6 +74,11 @@ def _run_ready_assemblies(settings: Settings) -> bool:
 
 def child_main(settings_data: dict, wake, stop) -> None:
     """Entry point of the child: requeue what a dead predecessor held, then poll until stopped."""
+    # A signal sent to the whole process group (Ctrl-C, SIGTERM) must not cut a batch short:
+    # SIGINT is the parent's business, SIGTERM means "exit after this batch".
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    parent = os.getppid()
     os.environ.setdefault("OMP_NUM_THREADS", str(settings_data.get("sandgen_threads", 1)))
     settings = Settings(**settings_data)
     from sandgen.catalog import jobs
@@ -88,7 +94,7 @@ def child_main(settings_data: dict, wake, stop) -> None:
         requeued = jobs.requeue_stale(s)
     if requeued:
         log.warning("requeued %d unfinished batches", len(requeued))
-    while not stop.is_set():
+    while not stop.is_set() and os.getppid() == parent:
         busy = _run_next_batch(settings) or _run_ready_assemblies(settings)
         if not busy:
             wake.wait(settings.sandgen_poll_s)
@@ -138,7 +144,7 @@ class EmbeddedWorker:
         return self._proc.pid if self._proc is not None else None
 
     def stop(self, timeout: float = 30.0) -> None:
-        """Ask the child to finish its current batch and exit; terminate it after `timeout` s."""
+        """Ask the child to finish its current batch and exit; kill it after `timeout` s."""
         self._stopping.set()
         self._stop.set()
         self._wake.set()
@@ -147,5 +153,5 @@ class EmbeddedWorker:
         if self._proc is not None:
             self._proc.join(timeout=timeout)
             if self._proc.is_alive():
-                self._proc.terminate()
+                self._proc.kill()
                 self._proc.join(timeout=5)

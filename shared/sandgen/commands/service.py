@@ -1,7 +1,76 @@
-"""`sandgen` commands of the service area."""
+"""`sandgen` commands of the service area: serve, worker, bench catalog."""
+
+from __future__ import annotations
 
 import typer
+
+from sandgen.cliutil import emit, fail
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
+    app.command("serve")(serve)
+    app.command("worker")(worker)
+    bench.command("catalog")(bench_catalog)
+
+
+def serve(
+    host: str = typer.Option(None, help="Bind address (default SANDGEN_HOST or 127.0.0.1)."),
+    port: int = typer.Option(None, help="Port (default SANDGEN_PORT or 8000)."),
+) -> None:
+    """Start the HTTP API. Embedded default (SQLite + in-process worker) unless DATABASE_URL and
+    CELERY_BROKER_URL are set."""
+    from sandgen.config import Settings
+    from services.api.server import serve as run
+
+    settings = Settings()
+    if bool(settings.database_url) != bool(settings.celery_broker_url):
+        typer.echo("note: only one of DATABASE_URL / CELERY_BROKER_URL is set; "
+                   + ("jobs run in the embedded worker" if settings.embedded else "the catalog is the SQLite file"),
+                   err=True)
+    run(settings, host or settings.sandgen_host, port or settings.sandgen_port)
+
+
+def worker(
+    queues: str = typer.Option("generation", help="Comma-separated queues: generation, deposition."),
+    concurrency: int = typer.Option(1, min=1, help="Worker processes."),
+    loglevel: str = typer.Option("INFO", help="Celery log level."),
+) -> None:
+    """Start a Celery worker (needs CELERY_BROKER_URL and DATABASE_URL)."""
+    from sandgen.config import Settings
+
+    settings = Settings()
+    if settings.embedded:
+        fail("CELERY_BROKER_URL is not set: `sandgen serve` runs an embedded worker without one")
+    known = {settings.sandgen_generation_queue, settings.sandgen_deposition_queue}
+    names = [q.strip() for q in queues.split(",") if q.strip()]
+    unknown = [q for q in names if q not in known]
+    if not names or unknown:
+        fail(f"unknown queue(s) {', '.join(unknown) or queues!r}; expected {', '.join(sorted(known))}")
+    from services.worker.celery_app import make_celery
+
+    celery = make_celery(settings)
+    celery.worker_main(["worker", "-Q", ",".join(names), "--concurrency", str(concurrency), "--pool", "prefork",
+                        "--loglevel", loglevel, "-n", f"{'+'.join(names)}@%h", "--without-gossip",
+                        "--without-mingle"])
+
+
+def bench_catalog(
+    grains: int = typer.Option(50_000, min=1, help="Synthetic grains to insert."),
+    requests: int = typer.Option(200, min=1, help="Requests per endpoint."),
+    database_url: str = typer.Option(None, help="PostgreSQL URL (default: a scratch database on 127.0.0.1)."),
+    seed: int = typer.Option(0),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Insert rate and GET /grains, GET /stats latency over a synthetic catalog on PostgreSQL."""
+    from services.api.bench import run_catalog_bench
+
+    try:
+        result = run_catalog_bench(grains, requests, database_url, seed)
+    except RuntimeError as exc:
+        fail(str(exc))
+    text = (f"insert: {result['insert']['grains_per_s']:.0f} grains/s "
+            f"({result['insert']['bytes_per_grain']:.0f} B mesh per grain)\n"
+            + "\n".join(f"{k}: p50 {v['p50_ms']:.1f} ms, p95 {v['p95_ms']:.1f} ms"
+                        for k, v in result["latency"].items()))
+    emit(result, as_json, text)

@@ -1,0 +1,122 @@
+"""Running the API and workers as processes: `sandgen serve`, and start/stop helpers for tests and benches."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+
+from sandgen.config import Settings
+
+
+def serve(settings: Settings, host: str, port: int, log_level: str = "info") -> None:
+    """Run the API in this process with uvicorn until interrupted (embedded worker included when no broker)."""
+    import uvicorn
+
+    from services.api.app import create_app
+
+    uvicorn.run(create_app(settings), host=host, port=port, log_level=log_level, timeout_graceful_shutdown=10)
+
+
+def free_port() -> int:
+    """An unused TCP port on 127.0.0.1."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class ManagedProcess:
+    """A child process started with a given environment, stopped with SIGTERM then SIGKILL."""
+
+    def __init__(self, args: list[str], env: dict[str, str], log_path: Path | None = None):
+        self.args, self.log_path = args, log_path
+        self._log = open(log_path, "ab") if log_path else subprocess.DEVNULL
+        self.proc = subprocess.Popen(args, env={**os.environ, **env}, stdout=self._log, stderr=subprocess.STDOUT,
+                                     start_new_session=True)
+
+    @property
+    def pid(self) -> int:
+        return self.proc.pid
+
+    def alive(self) -> bool:
+        return self.proc.poll() is None
+
+    def log_tail(self, n: int = 4000) -> str:
+        return self.log_path.read_text(errors="replace")[-n:] if self.log_path else ""
+
+    def stop(self, timeout: float = 30.0) -> int | None:
+        """SIGTERM the process group, wait up to timeout, then SIGKILL; returns the exit code."""
+        if self.alive():
+            try:
+                os.killpg(self.proc.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+            try:
+                self.proc.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10)
+        if self._log is not subprocess.DEVNULL:
+            self._log.close()
+        return self.proc.returncode
+
+    def __enter__(self) -> "ManagedProcess":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
+def settings_env(settings: Settings) -> dict[str, str]:
+    """Environment variables that reproduce the settings in a child process."""
+    env = {}
+    for name, value in settings.model_dump().items():
+        if value is None:
+            continue
+        env[name.upper()] = ("1" if value else "0") if isinstance(value, bool) else str(value)
+    for name in ("DATABASE_URL", "CELERY_BROKER_URL"):
+        if getattr(settings, name.lower()) is None:
+            env[name] = ""  # unset in the child even if set here
+    return env
+
+
+class ApiServer(ManagedProcess):
+    """`sandgen serve` on a free port of 127.0.0.1; `.url` is its base URL."""
+
+    def __init__(self, settings: Settings, log_path: Path | None = None, port: int | None = None,
+                 wait_s: float = 60.0):
+        self.port = port or free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        super().__init__([sys.executable, "-m", "sandgen.cli", "serve", "--host", "127.0.0.1", "--port",
+                          str(self.port)], settings_env(settings), log_path)
+        self.wait_healthy(wait_s)
+
+    def wait_healthy(self, wait_s: float) -> None:
+        """Block until GET /healthz answers 200; RuntimeError with the log when it does not."""
+        deadline = time.monotonic() + wait_s
+        while time.monotonic() < deadline:
+            if not self.alive():
+                raise RuntimeError(f"API server exited ({self.proc.returncode}):\n{self.log_tail()}")
+            try:
+                if httpx.get(self.url + "/healthz", timeout=2).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.2)
+        self.stop()
+        raise RuntimeError(f"API server not healthy after {wait_s} s:\n{self.log_tail()}")
+
+
+class CeleryWorker(ManagedProcess):
+    """`sandgen worker` (a real Celery worker process) on the given queues."""
+
+    def __init__(self, settings: Settings, queues: str = "generation", concurrency: int = 1,
+                 log_path: Path | None = None):
+        super().__init__([sys.executable, "-m", "sandgen.cli", "worker", "--queues", queues,
+                          "--concurrency", str(concurrency)], settings_env(settings), log_path)
