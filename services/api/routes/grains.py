@@ -19,7 +19,6 @@ from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, S
 
 router = APIRouter(tags=["grains"])
 
-MESH_MEDIA = {"stl": "model/stl", "ply": "application/x-ply", "obj": "model/obj"}
 CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D", "C", "F", "E",
                "volume", "area", "watertight", "n_vertices", "created_at")
 
@@ -103,8 +102,8 @@ def get_grain(grain_id: str, request: Request, session: SessionDep):
 
 @router.get("/grains/{grain_id}/mesh", name="grain_mesh", operation_id="get_grain_mesh",
             response_class=Response,
-            responses={200: {"content": {m: {"schema": {"type": "string", "format": "binary"}}
-                                         for m in MESH_MEDIA.values()}, "description": "The mesh file, mm."},
+            responses={200: {"content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
+                             "description": "The mesh file, mm."},
                        404: {"description": "No such grain"}})
 def grain_mesh(grain_id: str, session: SessionDep,
                format: Annotated[Literal["stl", "ply", "obj"], Query(description="Mesh file format.")] = "stl"):
@@ -116,7 +115,7 @@ def grain_mesh(grain_id: str, session: SessionDep,
     if grain is None:
         return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
     vertices, faces = decode_mesh(grain.mesh)
-    return Response(mesh_bytes(vertices, faces, format), media_type=MESH_MEDIA[format],
+    return Response(mesh_bytes(vertices, faces, format), media_type="application/octet-stream",
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}.{format}"'})
 
 

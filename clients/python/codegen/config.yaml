@@ -1,0 +1,3 @@
+project_name_override: sandgen-client
+package_name_override: sandgen_client
+post_hooks: []

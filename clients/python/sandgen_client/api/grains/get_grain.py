@@ -1,0 +1,191 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.grain_out import GrainOut
+from ...models.http_validation_error import HTTPValidationError
+from typing import cast
+
+
+
+def _get_kwargs(
+    grain_id: str,
+
+) -> dict[str, Any]:
+    
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/grains/{grain_id}".format(grain_id=quote(str(grain_id), safe=""),),
+    }
+
+
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | GrainOut | HTTPValidationError | None:
+    if response.status_code == 200:
+        response_200 = GrainOut.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 404:
+        response_404 = cast(Any, None)
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = HTTPValidationError.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | GrainOut | HTTPValidationError]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    grain_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Response[Any | GrainOut | HTTPValidationError]:
+    """ Get Grain
+
+     One grain's measures and provenance.
+
+    Args:
+        grain_id (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | GrainOut | HTTPValidationError]
+     """
+
+
+    kwargs = _get_kwargs(
+        grain_id=grain_id,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    grain_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Any | GrainOut | HTTPValidationError | None:
+    """ Get Grain
+
+     One grain's measures and provenance.
+
+    Args:
+        grain_id (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | GrainOut | HTTPValidationError
+     """
+
+
+    return sync_detailed(
+        grain_id=grain_id,
+client=client,
+
+    ).parsed
+
+async def asyncio_detailed(
+    grain_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Response[Any | GrainOut | HTTPValidationError]:
+    """ Get Grain
+
+     One grain's measures and provenance.
+
+    Args:
+        grain_id (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | GrainOut | HTTPValidationError]
+     """
+
+
+    kwargs = _get_kwargs(
+        grain_id=grain_id,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    grain_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Any | GrainOut | HTTPValidationError | None:
+    """ Get Grain
+
+     One grain's measures and provenance.
+
+    Args:
+        grain_id (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | GrainOut | HTTPValidationError
+     """
+
+
+    return (await asyncio_detailed(
+        grain_id=grain_id,
+client=client,
+
+    )).parsed

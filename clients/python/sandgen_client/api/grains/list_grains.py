@@ -1,0 +1,492 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.grain_page import GrainPage
+from ...models.http_validation_error import HTTPValidationError
+from ...models.list_grains_format import ListGrainsFormat
+from ...models.list_grains_order import ListGrainsOrder
+from ...types import UNSET, Unset
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    limit: int | Unset = 100,
+    cursor: None | str | Unset = UNSET,
+    order: ListGrainsOrder | Unset = ListGrainsOrder.ASC,
+    format_: ListGrainsFormat | Unset = ListGrainsFormat.JSON,
+    d_min: float | None | Unset = UNSET,
+    d_max: float | None | Unset = UNSET,
+    c_min: float | None | Unset = UNSET,
+    c_max: float | None | Unset = UNSET,
+    f_min: float | None | Unset = UNSET,
+    f_max: float | None | Unset = UNSET,
+    e_min: float | None | Unset = UNSET,
+    e_max: float | None | Unset = UNSET,
+    cfe: None | str | Unset = UNSET,
+    model: None | str | Unset = UNSET,
+    job: None | str | Unset = UNSET,
+
+) -> dict[str, Any]:
+    
+
+    
+
+    params: dict[str, Any] = {}
+
+    params["limit"] = limit
+
+    json_cursor: None | str | Unset
+    if isinstance(cursor, Unset):
+        json_cursor = UNSET
+    else:
+        json_cursor = cursor
+    params["cursor"] = json_cursor
+
+    json_order: str | Unset = UNSET
+    if not isinstance(order, Unset):
+        json_order = order.value
+
+    params["order"] = json_order
+
+    json_format_: str | Unset = UNSET
+    if not isinstance(format_, Unset):
+        json_format_ = format_.value
+
+    params["format"] = json_format_
+
+    json_d_min: float | None | Unset
+    if isinstance(d_min, Unset):
+        json_d_min = UNSET
+    else:
+        json_d_min = d_min
+    params["d_min"] = json_d_min
+
+    json_d_max: float | None | Unset
+    if isinstance(d_max, Unset):
+        json_d_max = UNSET
+    else:
+        json_d_max = d_max
+    params["d_max"] = json_d_max
+
+    json_c_min: float | None | Unset
+    if isinstance(c_min, Unset):
+        json_c_min = UNSET
+    else:
+        json_c_min = c_min
+    params["c_min"] = json_c_min
+
+    json_c_max: float | None | Unset
+    if isinstance(c_max, Unset):
+        json_c_max = UNSET
+    else:
+        json_c_max = c_max
+    params["c_max"] = json_c_max
+
+    json_f_min: float | None | Unset
+    if isinstance(f_min, Unset):
+        json_f_min = UNSET
+    else:
+        json_f_min = f_min
+    params["f_min"] = json_f_min
+
+    json_f_max: float | None | Unset
+    if isinstance(f_max, Unset):
+        json_f_max = UNSET
+    else:
+        json_f_max = f_max
+    params["f_max"] = json_f_max
+
+    json_e_min: float | None | Unset
+    if isinstance(e_min, Unset):
+        json_e_min = UNSET
+    else:
+        json_e_min = e_min
+    params["e_min"] = json_e_min
+
+    json_e_max: float | None | Unset
+    if isinstance(e_max, Unset):
+        json_e_max = UNSET
+    else:
+        json_e_max = e_max
+    params["e_max"] = json_e_max
+
+    json_cfe: None | str | Unset
+    if isinstance(cfe, Unset):
+        json_cfe = UNSET
+    else:
+        json_cfe = cfe
+    params["cfe"] = json_cfe
+
+    json_model: None | str | Unset
+    if isinstance(model, Unset):
+        json_model = UNSET
+    else:
+        json_model = model
+    params["model"] = json_model
+
+    json_job: None | str | Unset
+    if isinstance(job, Unset):
+        json_job = UNSET
+    else:
+        json_job = job
+    params["job"] = json_job
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/grains",
+        "params": params,
+    }
+
+
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> GrainPage | HTTPValidationError | None:
+    if response.status_code == 200:
+        response_200 = GrainPage.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 422:
+        response_422 = HTTPValidationError.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[GrainPage | HTTPValidationError]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 100,
+    cursor: None | str | Unset = UNSET,
+    order: ListGrainsOrder | Unset = ListGrainsOrder.ASC,
+    format_: ListGrainsFormat | Unset = ListGrainsFormat.JSON,
+    d_min: float | None | Unset = UNSET,
+    d_max: float | None | Unset = UNSET,
+    c_min: float | None | Unset = UNSET,
+    c_max: float | None | Unset = UNSET,
+    f_min: float | None | Unset = UNSET,
+    f_max: float | None | Unset = UNSET,
+    e_min: float | None | Unset = UNSET,
+    e_max: float | None | Unset = UNSET,
+    cfe: None | str | Unset = UNSET,
+    model: None | str | Unset = UNSET,
+    job: None | str | Unset = UNSET,
+
+) -> Response[GrainPage | HTTPValidationError]:
+    """ List Grains
+
+     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+
+    CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
+
+    Args:
+        limit (int | Unset): Page size, 1 to 1000. Default: 100.
+        cursor (None | str | Unset): next_cursor of the previous page.
+        order (ListGrainsOrder | Unset): Sort by D. Default: ListGrainsOrder.ASC.
+        format_ (ListGrainsFormat | Unset): Response format. Default: ListGrainsFormat.JSON.
+        d_min (float | None | Unset): Smallest D, mm (inclusive).
+        d_max (float | None | Unset): Largest D, mm (inclusive).
+        c_min (float | None | Unset):
+        c_max (float | None | Unset):
+        f_min (float | None | Unset):
+        f_max (float | None | Unset):
+        e_min (float | None | Unset):
+        e_max (float | None | Unset):
+        cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
+            side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
+            cfe or c_/f_/e_ bounds.
+        model (None | str | Unset): Model version.
+        job (None | str | Unset): Generation job id.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[GrainPage | HTTPValidationError]
+     """
+
+
+    kwargs = _get_kwargs(
+        limit=limit,
+cursor=cursor,
+order=order,
+format_=format_,
+d_min=d_min,
+d_max=d_max,
+c_min=c_min,
+c_max=c_max,
+f_min=f_min,
+f_max=f_max,
+e_min=e_min,
+e_max=e_max,
+cfe=cfe,
+model=model,
+job=job,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 100,
+    cursor: None | str | Unset = UNSET,
+    order: ListGrainsOrder | Unset = ListGrainsOrder.ASC,
+    format_: ListGrainsFormat | Unset = ListGrainsFormat.JSON,
+    d_min: float | None | Unset = UNSET,
+    d_max: float | None | Unset = UNSET,
+    c_min: float | None | Unset = UNSET,
+    c_max: float | None | Unset = UNSET,
+    f_min: float | None | Unset = UNSET,
+    f_max: float | None | Unset = UNSET,
+    e_min: float | None | Unset = UNSET,
+    e_max: float | None | Unset = UNSET,
+    cfe: None | str | Unset = UNSET,
+    model: None | str | Unset = UNSET,
+    job: None | str | Unset = UNSET,
+
+) -> GrainPage | HTTPValidationError | None:
+    """ List Grains
+
+     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+
+    CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
+
+    Args:
+        limit (int | Unset): Page size, 1 to 1000. Default: 100.
+        cursor (None | str | Unset): next_cursor of the previous page.
+        order (ListGrainsOrder | Unset): Sort by D. Default: ListGrainsOrder.ASC.
+        format_ (ListGrainsFormat | Unset): Response format. Default: ListGrainsFormat.JSON.
+        d_min (float | None | Unset): Smallest D, mm (inclusive).
+        d_max (float | None | Unset): Largest D, mm (inclusive).
+        c_min (float | None | Unset):
+        c_max (float | None | Unset):
+        f_min (float | None | Unset):
+        f_max (float | None | Unset):
+        e_min (float | None | Unset):
+        e_max (float | None | Unset):
+        cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
+            side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
+            cfe or c_/f_/e_ bounds.
+        model (None | str | Unset): Model version.
+        job (None | str | Unset): Generation job id.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        GrainPage | HTTPValidationError
+     """
+
+
+    return sync_detailed(
+        client=client,
+limit=limit,
+cursor=cursor,
+order=order,
+format_=format_,
+d_min=d_min,
+d_max=d_max,
+c_min=c_min,
+c_max=c_max,
+f_min=f_min,
+f_max=f_max,
+e_min=e_min,
+e_max=e_max,
+cfe=cfe,
+model=model,
+job=job,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 100,
+    cursor: None | str | Unset = UNSET,
+    order: ListGrainsOrder | Unset = ListGrainsOrder.ASC,
+    format_: ListGrainsFormat | Unset = ListGrainsFormat.JSON,
+    d_min: float | None | Unset = UNSET,
+    d_max: float | None | Unset = UNSET,
+    c_min: float | None | Unset = UNSET,
+    c_max: float | None | Unset = UNSET,
+    f_min: float | None | Unset = UNSET,
+    f_max: float | None | Unset = UNSET,
+    e_min: float | None | Unset = UNSET,
+    e_max: float | None | Unset = UNSET,
+    cfe: None | str | Unset = UNSET,
+    model: None | str | Unset = UNSET,
+    job: None | str | Unset = UNSET,
+
+) -> Response[GrainPage | HTTPValidationError]:
+    """ List Grains
+
+     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+
+    CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
+
+    Args:
+        limit (int | Unset): Page size, 1 to 1000. Default: 100.
+        cursor (None | str | Unset): next_cursor of the previous page.
+        order (ListGrainsOrder | Unset): Sort by D. Default: ListGrainsOrder.ASC.
+        format_ (ListGrainsFormat | Unset): Response format. Default: ListGrainsFormat.JSON.
+        d_min (float | None | Unset): Smallest D, mm (inclusive).
+        d_max (float | None | Unset): Largest D, mm (inclusive).
+        c_min (float | None | Unset):
+        c_max (float | None | Unset):
+        f_min (float | None | Unset):
+        f_max (float | None | Unset):
+        e_min (float | None | Unset):
+        e_max (float | None | Unset):
+        cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
+            side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
+            cfe or c_/f_/e_ bounds.
+        model (None | str | Unset): Model version.
+        job (None | str | Unset): Generation job id.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[GrainPage | HTTPValidationError]
+     """
+
+
+    kwargs = _get_kwargs(
+        limit=limit,
+cursor=cursor,
+order=order,
+format_=format_,
+d_min=d_min,
+d_max=d_max,
+c_min=c_min,
+c_max=c_max,
+f_min=f_min,
+f_max=f_max,
+e_min=e_min,
+e_max=e_max,
+cfe=cfe,
+model=model,
+job=job,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    limit: int | Unset = 100,
+    cursor: None | str | Unset = UNSET,
+    order: ListGrainsOrder | Unset = ListGrainsOrder.ASC,
+    format_: ListGrainsFormat | Unset = ListGrainsFormat.JSON,
+    d_min: float | None | Unset = UNSET,
+    d_max: float | None | Unset = UNSET,
+    c_min: float | None | Unset = UNSET,
+    c_max: float | None | Unset = UNSET,
+    f_min: float | None | Unset = UNSET,
+    f_max: float | None | Unset = UNSET,
+    e_min: float | None | Unset = UNSET,
+    e_max: float | None | Unset = UNSET,
+    cfe: None | str | Unset = UNSET,
+    model: None | str | Unset = UNSET,
+    job: None | str | Unset = UNSET,
+
+) -> GrainPage | HTTPValidationError | None:
+    """ List Grains
+
+     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+
+    CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
+
+    Args:
+        limit (int | Unset): Page size, 1 to 1000. Default: 100.
+        cursor (None | str | Unset): next_cursor of the previous page.
+        order (ListGrainsOrder | Unset): Sort by D. Default: ListGrainsOrder.ASC.
+        format_ (ListGrainsFormat | Unset): Response format. Default: ListGrainsFormat.JSON.
+        d_min (float | None | Unset): Smallest D, mm (inclusive).
+        d_max (float | None | Unset): Largest D, mm (inclusive).
+        c_min (float | None | Unset):
+        c_max (float | None | Unset):
+        f_min (float | None | Unset):
+        f_max (float | None | Unset):
+        e_min (float | None | Unset):
+        e_max (float | None | Unset):
+        cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
+            side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
+            cfe or c_/f_/e_ bounds.
+        model (None | str | Unset): Model version.
+        job (None | str | Unset): Generation job id.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        GrainPage | HTTPValidationError
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+limit=limit,
+cursor=cursor,
+order=order,
+format_=format_,
+d_min=d_min,
+d_max=d_max,
+c_min=c_min,
+c_max=c_max,
+f_min=f_min,
+f_max=f_max,
+e_min=e_min,
+e_max=e_max,
+cfe=cfe,
+model=model,
+job=job,
+
+    )).parsed

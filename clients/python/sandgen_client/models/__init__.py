@@ -1,0 +1,49 @@
+""" Contains all the data models used in inputs/outputs """
+
+from .batch_counts import BatchCounts
+from .generate_request import GenerateRequest
+from .generate_request_backend_type_0 import GenerateRequestBackendType0
+from .get_grain_mesh_format import GetGrainMeshFormat
+from .grain_out import GrainOut
+from .grain_page import GrainPage
+from .health import Health
+from .http_validation_error import HTTPValidationError
+from .job_out import JobOut
+from .job_out_params import JobOutParams
+from .job_out_status import JobOutStatus
+from .list_grains_format import ListGrainsFormat
+from .list_grains_order import ListGrainsOrder
+from .ready import Ready
+from .ready_checks import ReadyChecks
+from .ready_mode import ReadyMode
+from .ready_status import ReadyStatus
+from .shape_stats import ShapeStats
+from .size_stats import SizeStats
+from .stats_out import StatsOut
+from .validation_error import ValidationError
+from .validation_error_context import ValidationErrorContext
+
+__all__ = (
+    "BatchCounts",
+    "GenerateRequest",
+    "GenerateRequestBackendType0",
+    "GetGrainMeshFormat",
+    "GrainOut",
+    "GrainPage",
+    "Health",
+    "HTTPValidationError",
+    "JobOut",
+    "JobOutParams",
+    "JobOutStatus",
+    "ListGrainsFormat",
+    "ListGrainsOrder",
+    "Ready",
+    "ReadyChecks",
+    "ReadyMode",
+    "ReadyStatus",
+    "ShapeStats",
+    "SizeStats",
+    "StatsOut",
+    "ValidationError",
+    "ValidationErrorContext",
+)

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+class GetGrainMeshFormat(StrEnum):
+    OBJ = "obj"
+    PLY = "ply"
+    STL = "stl"
+
+    def __str__(self) -> str:
+        return str(self.value)
