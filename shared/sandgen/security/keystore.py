@@ -6,7 +6,7 @@ reads are keyed), `admin` (delete and admin routes; implies every other scope).
 
 from __future__ import annotations
 
-from datetime import timedelta
+from datetime import datetime, timedelta, timezone
 
 from sqlalchemy import or_, select
 from sqlalchemy.orm import Session
@@ -139,12 +139,15 @@ def authenticate(session: Session, token: str | None, scope: str) -> ApiKey:
     if not has_scope(row, scope):
         raise AuthError(403, f"this API key lacks the '{scope}' scope (it has: {', '.join(row.scopes)})")
     now = utcnow()
-    last = row.last_used_at
-    if last is not None and last.tzinfo is None:  # SQLite returns naive datetimes
-        last = last.replace(tzinfo=now.tzinfo)
+    last = _aware(row.last_used_at)
     if last is None or now - last > LAST_USED_RESOLUTION:
         row.last_used_at = now
     return row
+
+
+def _aware(dt: datetime | None) -> datetime | None:
+    """A catalog time as UTC-aware (SQLite hands back naive datetimes)."""
+    return dt.replace(tzinfo=timezone.utc) if dt is not None and dt.tzinfo is None else dt
 
 
 def key_summary(row: ApiKey) -> dict:
@@ -152,8 +155,7 @@ def key_summary(row: ApiKey) -> dict:
     return {
         "id": row.id, "name": row.name, "prefix": row.prefix, "scopes": list(row.scopes),
         "rate_limit_per_minute": row.rate_limit_per_minute, "max_queued_grains": row.max_queued_grains,
-        "created_at": row.created_at.isoformat() if row.created_at else None,
-        "revoked_at": row.revoked_at.isoformat() if row.revoked_at else None,
-        "last_used_at": row.last_used_at.isoformat() if row.last_used_at else None,
+        **{f: (_aware(getattr(row, f)).isoformat() if getattr(row, f) else None)
+           for f in ("created_at", "revoked_at", "last_used_at")},
         "revoked": row.revoked_at is not None,
     }
