@@ -1,0 +1,241 @@
+"""Synthetic F50-like reference grains (stand-ins for the paper's 1,542 synchrotron scans).
+
+Shape model. Each grain is star-shaped over the 600-direction template: vertex i sits at
+``r_i * u_i``. The radius is an ellipsoidal form times a log-normal rough field,
+
+    r(u) = rho_E(R^T u) * exp(g(u)),   g(u) = sum_{l=2..L} sum_m a_lm Y_lm(u),
+
+with Y_lm the real orthonormal spherical harmonics, a_lm ~ N(0, s^2 P_l) and a power-law degree
+spectrum P_l ~ l^-beta (normalised so that g has standard deviation s on the sphere), as used to
+describe sand morphology in the spherical-harmonic literature. rho_E is the radius of an ellipsoid
+of semi-axes (1, b, c) along a direction, R a uniformly random rotation. The axis ratios b/a ("form
+elongation") and c/b ("form flatness") are Beta distributed; their parameters and the roughness
+were fitted (``fit_shape_params``) so that the population C/F/E means and standard deviations
+match the paper's database row.
+
+Size. Target diameters come from a normal law truncated to the paper's [min, max] and fitted to
+its D10, D30, median, D60, mean and std (``fit_size_params``); they are drawn by stratified
+sampling (one uniform per 1/N quantile stratum, shuffled), so a set of N grains reproduces the
+gradation closely. Each grain is scaled so that its exact minimum-sphere diameter equals its target.
+
+Everything is deterministic per seed (one numpy Generator, fixed draw order).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+
+import numpy as np
+from scipy.interpolate import PchipInterpolator
+from scipy.special import betaincinv, sph_harm_y
+
+from sandgen.geometry.sphere import min_sphere_diameter
+from sandgen.geometry.template import sphere_template
+
+
+@dataclass(frozen=True)
+class ShapeParams:
+    """Parameters of the shape model (dimensionless).
+
+    Axis ratios are Beta distributed, given by mean and concentration (a + b) of the Beta law.
+    """
+
+    elong_mean: float = 0.9131  # mean of b/a (intermediate / major semi-axis)
+    elong_conc: float = 12.246
+    flat_mean: float = 0.6993  # mean of c/b (minor / intermediate semi-axis)
+    flat_conc: float = 12.407
+    rough: float = 0.19865  # median standard deviation of the log-radius field g
+    rough_spread: float = 0.25  # log-normal spread of the per-grain roughness
+    beta: float = 3.0  # degree power spectrum exponent, P_l ~ l^-beta
+    l_max: int = 16
+
+
+@dataclass(frozen=True)
+class SizeParams:
+    """Size law: a monotone (PCHIP) inverse CDF of the target diameter D (mm) through quantile knots.
+
+    The knots at p = 0, 0.1, 0.3, 0.5, 0.6, 1 are the paper's min, D10, D30, median, D60, max; the
+    two at p = 0.9 and 0.99 are free and fitted so that the law's mean and std are the paper's
+    (``fit_size_params``).
+    """
+
+    probs: tuple = (0.0, 0.1, 0.3, 0.5, 0.6, 0.9, 0.99, 1.0)
+    values: tuple = (0.0458, 0.1241, 0.1819, 0.2269, 0.2503, 0.34093, 0.36459, 0.5105)
+
+
+@lru_cache(maxsize=4)
+def sh_basis(n: int = 600, l_max: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """Real orthonormal spherical harmonics at the template directions, degrees 2..l_max.
+
+    Returns
+    -------
+    basis : (K, n) values Y_lm(u_i); degree : (K,) the degree l of each row.
+    """
+    u = sphere_template(n).directions
+    theta = np.arccos(np.clip(u[:, 2], -1.0, 1.0))
+    phi = np.arctan2(u[:, 1], u[:, 0])
+    rows, degree = [], []
+    for l in range(2, l_max + 1):
+        for m in range(0, l + 1):
+            y = sph_harm_y(l, m, theta, phi)
+            if m == 0:
+                rows.append(y.real)
+                degree.append(l)
+            else:
+                rows += [np.sqrt(2.0) * y.real, np.sqrt(2.0) * y.imag]
+                degree += [l, l]
+    basis, degree = np.array(rows), np.array(degree)
+    basis.setflags(write=False)
+    return basis, degree
+
+
+def _beta_ppf(u: np.ndarray, mean: float, conc: float) -> np.ndarray:
+    """Inverse CDF of the Beta law of given mean and concentration at probabilities u."""
+    return betaincinv(mean * conc, (1.0 - mean) * conc, u)
+
+
+def random_rotations(rng: np.random.Generator, n: int) -> np.ndarray:
+    """(n, 3, 3) uniformly random rotation matrices (QR of Gaussian matrices, sign-fixed)."""
+    q, r = np.linalg.qr(rng.standard_normal((n, 3, 3)))
+    q = q * np.sign(np.diagonal(r, axis1=1, axis2=2))[:, None, :]
+    det = np.linalg.det(q)
+    q[:, :, 0] *= det[:, None]
+    return q
+
+
+def unit_shapes(rng: np.random.Generator, n: int, params: ShapeParams = ShapeParams(), n_vertices: int = 600) -> np.ndarray:
+    """Radii of n grains along the template directions, before sizing.
+
+    Returns
+    -------
+    (n, n_vertices) positive radii (arbitrary scale).
+    """
+    u = sphere_template(n_vertices).directions
+    basis, degree = sh_basis(n_vertices, params.l_max)
+    # Degree power P_l ~ l^-beta shared among the 2l+1 coefficients, scaled so that the field's
+    # mean square over the sphere, sum_lm a_lm^2 / (4 pi), has expectation 1 before roughness s.
+    var = degree.astype(np.float64) ** (-params.beta) / (2 * degree + 1)
+    var *= 4.0 * np.pi / var.sum()
+    # Draws through inverse CDFs of fixed uniforms/normals: the set varies smoothly with params.
+    u_elong, u_flat = rng.uniform(size=(2, n))
+    rot = random_rotations(rng, n)
+    z_rough = rng.standard_normal(n)
+    coeff = rng.standard_normal((n, len(degree)))
+    b_ratio = _beta_ppf(u_elong, params.elong_mean, params.elong_conc)
+    c_ratio = b_ratio * _beta_ppf(u_flat, params.flat_mean, params.flat_conc)
+    s = params.rough * np.exp(params.rough_spread * z_rough)
+    g = (coeff * np.sqrt(var)[None, :] * s[:, None]) @ basis  # (n, V)
+    body = np.einsum("vi,nij->nvj", u, rot)  # directions in each grain's body frame
+    axes = np.column_stack([np.ones(n), b_ratio, c_ratio])
+    rho = 1.0 / np.sqrt(np.sum((body / axes[:, None, :]) ** 2, axis=-1))
+    return rho * np.exp(g)
+
+
+def size_quantile(params: SizeParams = SizeParams()) -> PchipInterpolator:
+    """The inverse CDF p -> D (mm) of the size law."""
+    return PchipInterpolator(np.array(params.probs), np.array(params.values))
+
+
+def target_sizes(rng: np.random.Generator, n: int, params: SizeParams = SizeParams()) -> np.ndarray:
+    """(n,) target diameters in mm: stratified draws (one per 1/n probability stratum, shuffled)."""
+    u = (np.arange(n) + rng.uniform(size=n)) / n
+    rng.shuffle(u)
+    return size_quantile(params)(u)
+
+
+def synth_grains(n: int, seed: int, shape: ShapeParams = ShapeParams(), size: SizeParams = SizeParams()):
+    """Generate n F50-like grains.
+
+    Parameters
+    ----------
+    n : number of grains; seed : integer seed (same seed, same grains).
+
+    Returns
+    -------
+    vertices : (n, 600, 3) float64 in mm, centred on each grain's minimum-sphere centre is *not*
+    guaranteed (the vertex centroid is near the origin); faces : (1196, 3) int64, shared by all.
+    """
+    if n < 1:
+        raise ValueError("n must be at least 1")
+    template = sphere_template(600)
+    rng = np.random.default_rng(seed)
+    radii = unit_shapes(rng, n, shape)
+    sizes = target_sizes(rng, n, size)
+    verts = radii[:, :, None] * template.directions[None, :, :]
+    d0 = np.array([min_sphere_diameter(v) for v in verts])
+    verts *= (sizes / d0)[:, None, None]
+    return verts, np.array(template.faces)
+
+
+def params_meta(shape: ShapeParams = ShapeParams(), size: SizeParams = SizeParams()) -> dict:
+    """The generator's parameters, for meta.json."""
+    return {"shape_params": asdict(shape), "size_params": asdict(size)}
+
+
+def fit_size_params(table: dict) -> SizeParams:
+    """Fit the two free quantile knots (p = 0.9, 0.99) to a gradation table's mean and std.
+
+    Parameters
+    ----------
+    table : dict with D10 D30 D60 median min max mean std (mm), e.g. the paper's "database" size row.
+
+    Returns
+    -------
+    SizeParams whose law passes through the table's quantiles with its mean and std.
+    """
+    from scipy.optimize import least_squares
+
+    probs = SizeParams().probs
+    grid = (np.arange(100_000) + 0.5) / 100_000
+    fixed = [table[k] for k in ("min", "D10", "D30", "median", "D60")]
+
+    def law(x):
+        return SizeParams(probs=probs, values=tuple(fixed + [float(x[0]), float(x[1]), table["max"]]))
+
+    def residual(x):
+        d = size_quantile(law(x))(grid)
+        return [d.mean() / table["mean"] - 1.0, d.std() / table["std"] - 1.0]
+
+    start = [table["D60"] + 0.5 * (table["max"] - table["D60"]) * 0.4, table["D60"] + 0.5 * (table["max"] - table["D60"])]
+    return law(least_squares(residual, start).x)
+
+
+def fit_shape_params(table: dict, n: int = 1542, seed: int = 0, start: ShapeParams = ShapeParams(), max_evals: int = 300) -> ShapeParams:
+    """Fit the axis-ratio laws and the roughness to a shape table (a few minutes).
+
+    Minimises the squared misfit of C/F/E means and standard deviations of n unit shapes drawn with
+    a fixed seed (common random numbers, so the objective is smooth), by Nelder-Mead.
+
+    Parameters
+    ----------
+    table : dict with C_mean F_mean E_mean C_std F_std E_std (the paper's "database" shape row).
+
+    Returns
+    -------
+    Fitted ShapeParams (beta, l_max and rough_spread kept from ``start``).
+    """
+    from dataclasses import replace
+
+    from scipy.optimize import minimize
+
+    from sandgen.geometry.metrics import cfe
+
+    keys = ("C_mean", "F_mean", "E_mean", "C_std", "F_std", "E_std")
+    template = sphere_template(600)
+
+    def params(x):
+        sig = lambda t: 1.0 / (1.0 + np.exp(-t))  # noqa: E731
+        return replace(start, elong_mean=sig(x[0]), elong_conc=np.exp(x[1]), flat_mean=sig(x[2]),
+                       flat_conc=np.exp(x[3]), rough=np.exp(x[4]))
+
+    def loss(x):
+        r = unit_shapes(np.random.default_rng(seed), n, params(x))
+        c, f, e = cfe(r[:, :, None] * template.directions, template.faces)
+        got = dict(C_mean=c.mean(), F_mean=f.mean(), E_mean=e.mean(), C_std=c.std(), F_std=f.std(), E_std=e.std())
+        return sum((got[k] - table[k]) ** 2 for k in keys)
+
+    logit = lambda p: np.log(p / (1.0 - p))  # noqa: E731
+    x0 = [logit(start.elong_mean), np.log(start.elong_conc), logit(start.flat_mean), np.log(start.flat_conc), np.log(start.rough)]
+    res = minimize(loss, x0, method="Nelder-Mead", options={"maxfev": max_evals, "xatol": 1e-4, "fatol": 1e-8})
+    return params(res.x)

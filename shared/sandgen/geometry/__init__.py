@@ -1,0 +1,1 @@
+"""Grain geometry: template sphere, minimum sphere, metrics, statistics, meshing, mesh I/O."""

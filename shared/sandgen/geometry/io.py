@@ -1,0 +1,121 @@
+"""Mesh files: read STL/OBJ/PLY, write them, and serialise meshes to bytes.
+
+Vertex order is preserved on read (template grains rely on vertex i being direction i). Files whose
+triangles do not share vertices (STL) are welded on exact coordinate equality, first occurrence first.
+"""
+
+from __future__ import annotations
+
+import io as _io
+from pathlib import Path
+
+import numpy as np
+
+FORMATS = ("ply", "stl", "obj")
+
+
+class MeshReadError(ValueError):
+    """A file that is not a readable triangle mesh; the message says why."""
+
+
+def _weld(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Merge exactly coincident vertices, keeping first-occurrence order."""
+    _, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
+    if len(first) == len(vertices):
+        return vertices, faces
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    return vertices[first[order]], rank[inverse.ravel()][faces]
+
+
+def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Read a triangle mesh.
+
+    Parameters
+    ----------
+    path : .ply, .stl or .obj file.
+
+    Returns
+    -------
+    vertices (n, 3) float64 (file units), faces (m, 3) int64.
+
+    Raises
+    ------
+    MeshReadError with the reason (missing, empty, unreadable, no triangles, NaN, bad indices).
+    """
+    import trimesh
+
+    path = Path(path)
+    fmt = path.suffix.lower().lstrip(".")
+    if fmt not in FORMATS:
+        raise MeshReadError(f"unsupported format '.{fmt}' (expected one of {', '.join(FORMATS)})")
+    if not path.is_file():
+        raise MeshReadError("file not found")
+    if path.stat().st_size == 0:
+        raise MeshReadError("empty file")
+    try:
+        loaded = trimesh.load(str(path), file_type=fmt, process=False, force="mesh")
+    except Exception as exc:  # trimesh raises many types on junk input
+        raise MeshReadError(f"not a readable {fmt.upper()} mesh ({type(exc).__name__}: {exc})") from None
+    if not isinstance(loaded, trimesh.Trimesh):
+        raise MeshReadError(f"no triangle mesh in the file (got {type(loaded).__name__})")
+    vertices = np.asarray(loaded.vertices, dtype=np.float64)
+    faces = np.asarray(loaded.faces, dtype=np.int64)
+    if len(vertices) == 0 or len(faces) == 0:
+        raise MeshReadError("no triangles in the file")
+    if faces.ndim != 2 or faces.shape[1] != 3:
+        raise MeshReadError("faces are not triangles")
+    if faces.min() < 0 or faces.max() >= len(vertices):
+        raise MeshReadError("face indices out of range")
+    if not np.all(np.isfinite(vertices)):
+        raise MeshReadError("NaN or infinite vertex coordinates")
+    if fmt == "stl":
+        vertices, faces = _weld(vertices, faces)
+    return vertices, faces
+
+
+def _ply_bytes(vertices: np.ndarray, faces: np.ndarray) -> bytes:
+    v = np.ascontiguousarray(vertices, dtype="<f4")
+    f = np.asarray(faces, dtype=np.int64)
+    header = (
+        "ply\nformat binary_little_endian 1.0\n"
+        f"element vertex {len(v)}\nproperty float x\nproperty float y\nproperty float z\n"
+        f"element face {len(f)}\nproperty list uchar int vertex_indices\nend_header\n"
+    ).encode("ascii")
+    rec = np.empty(len(f), dtype=[("n", "u1"), ("i", "<i4", (3,))])
+    rec["n"] = 3
+    rec["i"] = f
+    return header + v.tobytes() + rec.tobytes()
+
+
+def mesh_bytes(vertices: np.ndarray, faces: np.ndarray, fmt: str) -> bytes:
+    """Serialise a mesh.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float; faces : (m, 3) int; fmt : 'ply' (binary, float32), 'stl' (binary) or 'obj'.
+
+    Returns
+    -------
+    The file content.
+    """
+    fmt = fmt.lower().lstrip(".")
+    if fmt == "ply":
+        return _ply_bytes(vertices, faces)
+    if fmt == "stl":
+        import trimesh
+
+        return trimesh.Trimesh(vertices, faces, process=False).export(file_type="stl")
+    if fmt == "obj":
+        buf = _io.StringIO()
+        np.savetxt(buf, np.asarray(vertices, dtype=np.float64), fmt="v %.9g %.9g %.9g")
+        np.savetxt(buf, np.asarray(faces, dtype=np.int64) + 1, fmt="f %d %d %d")
+        return buf.getvalue().encode("ascii")
+    raise ValueError(f"unsupported format '{fmt}' (expected one of {', '.join(FORMATS)})")
+
+
+def write_mesh(path: str | Path, vertices: np.ndarray, faces: np.ndarray) -> None:
+    """Write a mesh; the format comes from the suffix (.ply, .stl, .obj)."""
+    path = Path(path)
+    path.write_bytes(mesh_bytes(vertices, faces, path.suffix))
