@@ -92,6 +92,8 @@ def _refresh_job(session: Session, job: Job) -> None:
     job.batches_failed = by.get("failed", (0, 0))[0]
     job.n_done = int(session.execute(select(func.count()).select_from(Grain).where(Grain.job_id == job.id)).scalar_one())
     job.progress = job.n_done / job.n_requested if job.n_requested else 1.0
+    if job.status == "queued" and job.batches_done + job.batches_failed > 0:
+        job.status, job.started_at = "running", job.started_at or utcnow()
     if job.batches_done == job.n_batches:
         job.status, job.finished_at = "done", utcnow()
     elif job.batches_done + job.batches_failed == job.n_batches:
@@ -139,7 +141,8 @@ def fail_batch(session: Session, job_id: str, batch_index: int, error: str, fina
 
 def insert_is_duplicate(exc: IntegrityError) -> bool:
     """True when an IntegrityError is the (job, batch, sample) uniqueness: the batch is already stored."""
-    return "uq_grains_job_batch_sample" in str(exc.orig) or "UNIQUE constraint failed: grains.job_id" in str(exc.orig)
+    text = str(getattr(exc, "orig", exc))
+    return "uq_grains_job_batch_sample" in text or "UNIQUE constraint failed: grains.job_id" in text
 
 
 def next_pending_batch(session: Session) -> tuple[str, int] | None:

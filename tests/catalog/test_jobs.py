@@ -1,0 +1,102 @@
+"""Jobs and batches: splitting, idempotent batch inserts, progress, failure, recovery of stale batches."""
+
+import threading
+
+import pytest
+from sqlalchemy import func, select
+from sqlalchemy.exc import IntegrityError
+
+from sandgen.catalog import jobs
+from sandgen.catalog.db import session_scope
+from sandgen.catalog.models import Grain, Job, JobBatch
+
+
+def test_batch_sizes():
+    assert jobs.batch_sizes(300, 128) == [128, 128, 44]
+    assert jobs.batch_sizes(256, 128) == [128, 128]
+    assert jobs.batch_sizes(1, 128) == [1]
+
+
+def _job(settings, n=10, batch_size=4) -> str:
+    with session_scope(settings) as s:
+        sizes = jobs.batch_sizes(n, batch_size)
+        return jobs.create_generation_job(s, n, {"seed": 1}, "v-test", batch_size, list(range(len(sizes)))).id
+
+
+def _records(grains, n):
+    return [jobs.GrainRecord(i, g.vertices, g.faces, g.metrics) for i, g in enumerate(grains[:n])]
+
+
+def _grain_count(settings, job_id) -> int:
+    with session_scope(settings) as s:
+        return s.execute(select(func.count()).select_from(Grain).where(Grain.job_id == job_id)).scalar_one()
+
+
+def test_batches_are_idempotent_and_progress_follows(catalog_settings, catalog_grains):
+    job_id = _job(catalog_settings)  # batches of 4, 4, 2
+    with session_scope(catalog_settings) as s:
+        assert [b.n for b in jobs.job_batches(s, job_id)] == [4, 4, 2]
+        assert jobs.start_batch(s, job_id, 0, "w") is not None
+    with session_scope(catalog_settings) as s:
+        assert jobs.complete_batch(s, job_id, 0, _records(catalog_grains, 4)) is True
+    with session_scope(catalog_settings) as s:  # the same batch delivered again stores nothing
+        assert jobs.start_batch(s, job_id, 0, "w") is None
+        assert jobs.complete_batch(s, job_id, 0, _records(catalog_grains, 4)) is False
+        job = s.get(Job, job_id)
+        assert (job.status, job.n_done, job.batches_done, job.progress) == ("running", 4, 1, pytest.approx(0.4))
+    assert _grain_count(catalog_settings, job_id) == 4
+    for index, n in ((1, 4), (2, 2)):
+        with session_scope(catalog_settings) as s:
+            jobs.complete_batch(s, job_id, index, _records(catalog_grains, n))
+    with session_scope(catalog_settings) as s:
+        job = s.get(Job, job_id)
+        assert (job.status, job.n_done, job.progress) == ("done", 10, 1.0)
+        assert job.finished_at is not None
+
+
+def test_concurrent_runs_of_one_batch_store_it_once(catalog_settings, catalog_grains):
+    job_id = _job(catalog_settings, n=8, batch_size=8)
+    results, errors = [], []
+
+    def run():
+        try:
+            with session_scope(catalog_settings) as s:
+                results.append(jobs.complete_batch(s, job_id, 0, _records(catalog_grains, 8)))
+        except Exception as exc:  # a duplicate that lost the race at the unique constraint
+            errors.append(exc)
+
+    threads = [threading.Thread(target=run) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results.count(True) == 1
+    assert all(isinstance(e, IntegrityError) and jobs.insert_is_duplicate(e) for e in errors), errors
+    assert _grain_count(catalog_settings, job_id) == 8
+
+
+def test_final_failure_fails_the_job_with_the_error(catalog_settings, catalog_grains):
+    job_id = _job(catalog_settings, n=8, batch_size=4)
+    with session_scope(catalog_settings) as s:
+        jobs.complete_batch(s, job_id, 0, _records(catalog_grains, 4))
+    with session_scope(catalog_settings) as s:
+        jobs.fail_batch(s, job_id, 1, "RuntimeError: boom", final=False)
+        assert s.get(JobBatch, (job_id, 1)).status == "pending"
+        assert s.get(Job, job_id).status == "running"
+    with session_scope(catalog_settings) as s:
+        jobs.fail_batch(s, job_id, 1, "RuntimeError: boom", final=True)
+    with session_scope(catalog_settings) as s:
+        job = s.get(Job, job_id)
+        assert (job.status, job.n_done, job.batches_failed) == ("failed", 4, 1)
+        assert "boom" in job.error
+
+
+def test_stale_running_batches_are_requeued(catalog_settings):
+    job_id = _job(catalog_settings, n=8, batch_size=4)
+    with session_scope(catalog_settings) as s:
+        jobs.start_batch(s, job_id, 1, "dead-worker")
+    with session_scope(catalog_settings) as s:
+        assert jobs.requeue_stale(s, older_than_s=3600) == []
+        assert jobs.next_pending_batch(s) == (job_id, 0)
+        assert jobs.requeue_stale(s) == [(job_id, 1)]
+        assert s.get(JobBatch, (job_id, 1)).status == "pending"

@@ -1,0 +1,54 @@
+"""Alembic migrations: upgrade head on SQLite and PostgreSQL, and agreement with the models."""
+
+from alembic import command
+from alembic.autogenerate import compare_metadata
+from alembic.migration import MigrationContext
+from alembic.script import ScriptDirectory
+from sqlalchemy import inspect, text
+
+from sandgen.catalog.db import alembic_config, engine_for, upgrade
+from sandgen.catalog.models import Base
+from sandgen.catalog.testing import scratch_postgres
+
+
+def _diff(url: str) -> list:
+    with engine_for(url).connect() as conn:
+        ctx = MigrationContext.configure(conn, opts={"compare_type": True, "compare_server_default": False})
+        return compare_metadata(ctx, Base.metadata)
+
+
+def test_models_and_migrations_agree(catalog_settings):
+    """Fails when a model changes without a migration (or a migration without the model)."""
+    assert _diff(catalog_settings.catalog_url) == []
+
+
+def test_head_creates_every_table_and_the_range_index(catalog_settings):
+    insp = inspect(engine_for(catalog_settings.catalog_url))
+    assert set(Base.metadata.tables) <= set(insp.get_table_names())
+    index_names = {ix["name"] for ix in insp.get_indexes("grains")}
+    assert {"ix_grains_d", "ix_grains_model_d"} <= index_names
+    uniques = {tuple(u["column_names"]) for u in insp.get_unique_constraints("grains")}
+    assert ("job_id", "batch_index", "sample_index") in uniques
+
+
+def test_postgres_range_index_covers_cfe():
+    """On PostgreSQL the D index carries C, F, E (index-only scans for region queries)."""
+    with scratch_postgres() as url:
+        upgrade(url)
+        with engine_for(url).connect() as conn:
+            ddl = conn.execute(text("SELECT indexdef FROM pg_indexes WHERE indexname = 'ix_grains_d'")).scalar_one()
+    assert "INCLUDE (c, f, e)" in ddl
+
+
+def test_downgrade_to_base_and_back(tmp_path):
+    url = f"sqlite:///{tmp_path / 'down.sqlite'}"
+    upgrade(url)
+    command.downgrade(alembic_config(url), "base")
+    assert set(inspect(engine_for(url)).get_table_names()) <= {"alembic_version"}
+    upgrade(url)
+    assert _diff(url) == []
+
+
+def test_single_head():
+    heads = ScriptDirectory.from_config(alembic_config("sqlite://")).get_heads()
+    assert len(heads) == 1, f"migration branches: {heads}"

@@ -1,0 +1,120 @@
+"""Catalog queries against numpy on the same grains: filters, cfe, keyset pages, statistics."""
+
+import numpy as np
+import pytest
+
+from sandgen.catalog import queries
+from sandgen.catalog.db import session_scope
+from sandgen.catalog.queries import FilterError, GrainFilter, parse_cfe
+from sandgen.catalog.testing import seed_catalog
+from sandgen.geometry.stats import summary
+
+
+@pytest.fixture
+def seeded(catalog_settings, catalog_grains):
+    job_id = seed_catalog(catalog_settings, catalog_grains, batch_size=64)
+    m = np.array([[g.metrics[k] for k in "DCFE"] for g in catalog_grains])
+    return catalog_settings, job_id, m
+
+
+def _expected(m, flt: GrainFilter) -> np.ndarray:
+    keep = np.ones(len(m), bool)
+    for col, axis in enumerate("dcfe"):
+        lo, hi = getattr(flt, f"{axis}_min"), getattr(flt, f"{axis}_max")
+        if lo is not None:
+            keep &= m[:, col] >= lo
+        if hi is not None:
+            keep &= m[:, col] <= hi
+    return keep
+
+
+FILTERS = [
+    GrainFilter(),
+    GrainFilter(d_min=0.15, d_max=0.3),
+    GrainFilter(d_min=0.1, d_max=0.35, c_min=0.4, c_max=0.7, f_max=0.4, e_min=0.05),
+    GrainFilter(**parse_cfe("0.45:,,:0.2")),
+    GrainFilter(d_min=10.0),
+]
+
+
+@pytest.mark.parametrize("flt", FILTERS, ids=lambda f: str(f.as_params()))
+def test_filter_returns_exactly_the_matching_grains(seeded, flt):
+    settings, _, m = seeded
+    keep = _expected(m, flt)
+    with session_scope(settings) as s:
+        rows, cursor = queries.list_grains(s, flt, limit=1000)
+        count = queries.count_grains(s, flt)
+    assert cursor is None
+    assert count == len(rows) == int(keep.sum())
+    got = np.sort([r.d for r in rows])
+    np.testing.assert_allclose(got, np.sort(m[keep, 0]))
+
+
+@pytest.mark.parametrize("descending", [False, True])
+def test_pages_cover_each_grain_once_in_d_order(seeded, descending):
+    settings, _, m = seeded
+    flt = GrainFilter(d_min=0.1)
+    seen, cursor = [], None
+    with session_scope(settings) as s:
+        while True:
+            rows, cursor = queries.list_grains(s, flt, limit=17, cursor=cursor, descending=descending)
+            seen.extend(rows)
+            if cursor is None:
+                break
+    ds = [r.d for r in seen]
+    assert len({r.id for r in seen}) == len(seen) == int((m[:, 0] >= 0.1).sum())
+    assert ds == sorted(ds, reverse=descending)
+
+
+def test_job_and_model_filters(seeded):
+    settings, job_id, m = seeded
+    with session_scope(settings) as s:
+        assert queries.count_grains(s, GrainFilter(job=job_id)) == len(m)
+        assert queries.count_grains(s, GrainFilter(job="no-such-job")) == 0
+        assert queries.count_grains(s, GrainFilter(model="synthetic-test")) == len(m)
+        assert queries.count_grains(s, GrainFilter(model="other")) == 0
+
+
+def test_stats_equal_the_geometry_summary(seeded):
+    settings, _, m = seeded
+    flt = GrainFilter(d_max=0.3, c_min=0.3)
+    keep = _expected(m, flt)
+    with session_scope(settings) as s:
+        got = queries.filtered_stats(s, flt)
+        empty = queries.filtered_stats(s, GrainFilter(d_min=50))
+    want = summary(*(m[keep, i] for i in range(4)))
+    assert got["count"] == want["count"] == int(keep.sum())
+    for part in ("size", "shape"):
+        for key, value in want[part].items():
+            assert got[part][key] == pytest.approx(value, rel=1e-12), key
+    assert empty == {"count": 0, "size": None, "shape": None}
+
+
+def test_parse_cfe():
+    assert parse_cfe("0.3:0.6,:0.4,0.1:") == {"c_min": 0.3, "c_max": 0.6, "f_min": None, "f_max": 0.4,
+                                               "e_min": 0.1, "e_max": None}
+    assert parse_cfe(",,") == dict.fromkeys(["c_min", "c_max", "f_min", "f_max", "e_min", "e_max"])
+    for bad in ["0.3:0.6", "0.3,0.4,0.5", "a:b,,", "0.1:0.2,,,"]:
+        with pytest.raises(FilterError) as err:
+            parse_cfe(bad)
+        assert err.value.field == "cfe"
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"d_min": 0.5, "d_max": 0.2}, "d_min"),
+    ({"d_min": -1.0}, "d_min"),
+    ({"c_max": 1.2}, "c_max"),
+    ({"f_min": 0.6, "f_max": 0.5}, "f_min"),
+    ({"e_min": float("nan")}, "e_min"),
+])
+def test_invalid_filters_name_their_bound(kwargs, field):
+    with pytest.raises(FilterError) as err:
+        GrainFilter(**kwargs).validate()
+    assert err.value.field == field
+
+
+def test_malformed_cursor_is_rejected(seeded):
+    settings, _, _ = seeded
+    with session_scope(settings) as s, pytest.raises(FilterError) as err:
+        queries.list_grains(s, GrainFilter(), cursor="not-a-cursor")
+    assert err.value.field == "cursor"
