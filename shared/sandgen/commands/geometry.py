@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import List, Optional
 
+import numpy as np
 import typer
 
 from sandgen.cliutil import emit, fail, progress_enabled
@@ -66,7 +67,115 @@ def stats(
     emit(result, as_json, text)
 
 
+def import_meshes(
+    src: Path = typer.Argument(..., help="A folder of STL/OBJ/PLY grain meshes (searched recursively) or one file."),
+    out: Path = typer.Option(..., "--out", help="Output grain folder."),
+    unit: str = typer.Option("mm", "--unit", help="Unit of the files: mm, um or voxel."),
+    voxel_size: Optional[float] = typer.Option(None, "--voxel-size", help="Voxel edge in mm (with --unit voxel)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Resample real grain meshes to the 600-vertex template form (metrics before and after)."""
+    from sandgen.data.importer import import_folder
+
+    try:
+        report = import_folder(src, out, unit=unit, voxel_size=voxel_size, progress=progress_enabled())
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    result = {"out": str(out), **report.summary()}
+    lines = [f"imported {len(report.imported)}, skipped {len(report.errors)}, ignored {report.ignored} non-mesh files"]
+    lines += [f"  skipped {e['file']}: {e['reason']}" for e in report.errors]
+    if report.imported:
+        lines.append(f"wrote {out}")
+    emit(result, as_json, "\n".join(lines))
+    if not report.imported:
+        raise typer.Exit(1)
+
+
+def metrics(
+    meshes: List[Path] = typer.Argument(..., help="Mesh files (STL/OBJ/PLY, mm)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """D, C, F, E, volume, area, watertightness and vertex count of mesh files."""
+    from sandgen.geometry.io import MeshReadError, read_mesh
+    from sandgen.geometry.metrics import grain_metrics
+
+    rows, errors = [], []
+    for path in meshes:
+        try:
+            rows.append({"file": str(path), **grain_metrics(*read_mesh(path))})
+        except MeshReadError as exc:
+            errors.append({"file": str(path), "reason": str(exc)})
+    lines = [
+        f"{r['file']}: D {r['D']:.4g} mm  C {r['C']:.3f}  F {r['F']:.3f}  E {r['E']:.3f}  volume {r['volume']:.4g} mm3  "
+        f"area {r['area']:.4g} mm2  watertight {r['watertight']}  vertices {r['n_vertices']}"
+        for r in rows
+    ] + [f"{e['file']}: error: {e['reason']}" for e in errors]
+    emit({"grains": rows, "errors": errors}, as_json, "\n".join(lines))
+    if errors:
+        raise typer.Exit(1)
+
+
+def bench_geometry(
+    n: int = typer.Option(1542, "--n", min=1, help="Number of synthetic grains."),
+    seed: int = typer.Option(0, "--seed"),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Grains per second of synth, metrics and meshing over n synthetic grains, and meshing outcome rates."""
+    import time
+    from collections import Counter
+
+    from tqdm import tqdm
+
+    from sandgen.data.synth import synth_grains
+    from sandgen.geometry.meshing import OUTCOMES, mesh_points
+    from sandgen.geometry.metrics import batch_metrics
+    from sandgen.geometry.sphere import min_sphere
+
+    def rate(seconds: float) -> dict:
+        return {"seconds": round(seconds, 3), "grains_per_s": round(n / seconds, 1)}
+
+    t = time.perf_counter()
+    verts, faces = synth_grains(n, seed)
+    t_synth = time.perf_counter() - t
+
+    t = time.perf_counter()
+    batch_metrics([(v, faces) for v in verts])
+    t_metrics = time.perf_counter() - t
+
+    t = time.perf_counter()
+    for v in verts:
+        min_sphere(v)
+    t_sphere = time.perf_counter() - t
+
+    # Mesh the vertex clouds in a shuffled order per grain, as a generator's point output would come.
+    rng = np.random.default_rng(seed)
+    clouds = [v[rng.permutation(len(v))] for v in verts]
+    outcomes = Counter()
+    t = time.perf_counter()
+    for cloud in tqdm(clouds, desc="meshing", unit="grain", disable=not progress_enabled()):
+        outcomes[mesh_points(cloud).outcome] += 1
+    t_mesh = time.perf_counter() - t
+
+    result = {
+        "n": n,
+        "synth": rate(t_synth),
+        "metrics": rate(t_metrics),
+        "min_sphere": rate(t_sphere),
+        "meshing": {**rate(t_mesh), "outcomes": {k: outcomes[k] for k in OUTCOMES},
+                    "rates": {k: round(outcomes[k] / n, 4) for k in OUTCOMES}},
+    }
+    text = (
+        f"{n} grains: synth {result['synth']['grains_per_s']}/s, metrics {result['metrics']['grains_per_s']}/s, "
+        f"min sphere {result['min_sphere']['grains_per_s']}/s, meshing {result['meshing']['grains_per_s']}/s\n"
+        "meshing outcomes: " + ", ".join(f"{k} {outcomes[k]} ({100 * outcomes[k] / n:.1f} %)" for k in OUTCOMES)
+    )
+    emit(result, as_json, text)
+
+
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
     app.command("synth")(synth)
+    app.command("import")(import_meshes)
+    app.command("metrics")(metrics)
     app.command("stats")(stats)
+    bench.command("geometry")(bench_geometry)

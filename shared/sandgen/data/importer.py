@@ -1,0 +1,190 @@
+"""Import real grain meshes (STL/OBJ/PLY, any resolution) into the 600-vertex template form.
+
+Resampling is star-shaped: from the grain's volume centroid the template's 600 directions are cast
+as rays and the outermost hit of each becomes the vertex ``r_i * u_i``, so every imported grain
+shares the template's faces (one connectivity, one node2vec) like the synthetic ones. Concavities
+hidden behind an outer surface along a ray are filled; the manifest's *_before columns show what
+the resampling changed.
+
+Each file is checked on its own; a broken one (empty, unreadable, NaN, no triangles, open beyond
+repair, zero volume, rays that miss) is reported with its reason and skipped, the rest go through.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sandgen.geometry.io import FORMATS, MeshReadError, read_mesh
+from sandgen.geometry.metrics import grain_metrics, is_watertight
+from sandgen.geometry.template import sphere_template
+
+UNITS = {"mm": 1.0, "um": 1e-3}  # "voxel" takes its size in mm from the caller
+BEFORE_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices")
+
+
+class MeshImportError(ValueError):
+    """A mesh that cannot be imported; the message says why."""
+
+
+@dataclass
+class ImportReport:
+    """Outcome of an import: names written, per-file errors, count of ignored (non-mesh) files."""
+
+    imported: list[str] = field(default_factory=list)
+    errors: list[dict] = field(default_factory=list)
+    ignored: int = 0
+
+    def summary(self) -> dict:
+        return {"imported": len(self.imported), "skipped": len(self.errors), "ignored_files": self.ignored,
+                "errors": self.errors}
+
+
+def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Weld duplicate vertices, drop degenerate faces, fix winding and fill small holes (trimesh).
+
+    Returns
+    -------
+    vertices, faces of a watertight mesh with outward faces.
+
+    Raises
+    ------
+    MeshImportError when the mesh stays open or has zero volume.
+    """
+    import trimesh
+
+    mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
+    if not mesh.is_watertight:
+        trimesh.repair.fix_winding(mesh)
+        trimesh.repair.fill_holes(mesh)
+    if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
+        edges = trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1)
+        raise MeshImportError(f"mesh is not closed ({len(edges)} open edges) and could not be repaired")
+    if mesh.volume < 0:
+        mesh.invert()
+    if not mesh.volume > 0:
+        raise MeshImportError("mesh encloses no volume")
+    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+
+
+def volume_centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(3,) centroid of the solid bounded by a closed outward mesh (tetrahedra from the origin)."""
+    tri = vertices[faces]
+    vol = np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])) / 6.0
+    return (vol[:, None] * tri.sum(axis=1) / 4.0).sum(axis=0) / vol.sum()
+
+
+def resample_star(vertices: np.ndarray, faces: np.ndarray, n: int = 600) -> np.ndarray:
+    """Template-form vertices of a closed mesh: outermost ray hit along each template direction.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float, mm; faces : (M, 3) int, closed, outward.
+    n : template size.
+
+    Returns
+    -------
+    (n, 3) float64 vertices ``r_i * u_i`` relative to the volume centroid (mm).
+    """
+    import trimesh
+
+    u = sphere_template(n).directions
+    centre = volume_centroid(vertices, faces)
+    mesh = trimesh.Trimesh(vertices - centre, faces, process=False)
+    locations, ray_index, _ = mesh.ray.intersects_location(np.zeros((n, 3)), u, multiple_hits=True)
+    radius = np.zeros(n)
+    if len(ray_index):
+        np.maximum.at(radius, ray_index, np.einsum("ij,ij->i", locations, u[ray_index]))
+    if np.any(radius <= 0):
+        raise MeshImportError(f"{int(np.sum(radius <= 0))} template rays from the centroid missed the surface")
+    return radius[:, None] * u
+
+
+def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, dict]:
+    """One file to the template form.
+
+    Parameters
+    ----------
+    path : mesh file; scale_mm : mm per file unit.
+
+    Returns
+    -------
+    (n, 3) vertices in mm, metrics of the original mesh (mm).
+
+    Raises
+    ------
+    MeshReadError or MeshImportError with the reason.
+    """
+    v, f = read_mesh(path)
+    v = v * scale_mm
+    v, f = close_mesh(v, f)
+    before = grain_metrics(v, f)
+    return resample_star(v, f, n), before
+
+
+def _safe_name(stem: str, taken: set[str]) -> str:
+    base = re.sub(r"[^A-Za-z0-9._-]", "_", stem).lstrip("._-") or "grain"
+    name, k = base, 1
+    while name in taken:
+        k += 1
+        name = f"{base}_{k}"
+    taken.add(name)
+    return name
+
+
+def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | None = None, progress: bool = False) -> ImportReport:
+    """Import every STL/OBJ/PLY file under ``src`` (recursively) into the grain folder ``out``.
+
+    Parameters
+    ----------
+    src : folder of mesh files (or one mesh file); out : output grain folder.
+    unit : 'mm', 'um' or 'voxel' (then ``voxel_size`` is the voxel edge in mm).
+
+    Returns
+    -------
+    ImportReport; the folder is written when at least one file imported.
+    """
+    from tqdm import tqdm
+
+    from sandgen.data.folder import write_grain_folder
+
+    if unit == "voxel":
+        if not voxel_size or voxel_size <= 0:
+            raise ValueError("--unit voxel needs a positive --voxel-size (mm per voxel)")
+        scale = float(voxel_size)
+    elif unit in UNITS:
+        scale = UNITS[unit]
+    else:
+        raise ValueError(f"unknown unit '{unit}' (mm, um or voxel)")
+    src = Path(src)
+    if not src.exists():
+        raise FileNotFoundError(f"{src} does not exist")
+    files = [src] if src.is_file() else sorted(p for p in src.rglob("*") if p.is_file())
+    meshes_in = [p for p in files if p.suffix.lower().lstrip(".") in FORMATS]
+    report = ImportReport(ignored=len(files) - len(meshes_in))
+    template = sphere_template(600)
+    names, meshes, before, sources, taken = [], [], [], [], set()
+    for path in tqdm(meshes_in, desc="import", unit="mesh", disable=not progress):
+        try:
+            verts, m = import_mesh(path, scale)
+        except (MeshReadError, MeshImportError) as exc:
+            report.errors.append({"file": str(path), "reason": str(exc)})
+            continue
+        except Exception as exc:  # anything else a malformed file provokes in the parsers
+            report.errors.append({"file": str(path), "reason": f"{type(exc).__name__}: {exc}"})
+            continue
+        names.append(_safe_name(path.stem, taken))
+        meshes.append((verts, np.array(template.faces)))
+        before.append(m)
+        sources.append(str(path.relative_to(src)) if src.is_dir() else path.name)
+    if names:
+        extra = {f"{k}_before": [m[k] for m in before] for k in BEFORE_KEYS}
+        extra["source"] = sources
+        meta = {"kind": "imported", "source": str(src), "source_unit": unit, "scale_mm_per_unit": scale,
+                "resampling": "star-shaped ray casting of the 600-direction template from the volume centroid"}
+        write_grain_folder(out, names, meshes, meta, extra_columns=extra)
+    report.imported = names
+    return report
