@@ -15,6 +15,7 @@ from sandgen import __version__
 from sandgen.catalog.db import session_factory, upgrade
 from sandgen.config import MAX_GENERATE_N, Settings
 from services.api.routes import assemblies, grains, health, jobs
+from services.api.security import install_security
 from services.worker.dispatch import dispatcher_for
 
 DESCRIPTION = f"""Realistic 3D sand grains on demand, from a SQL grain catalog filled by diffusion workers.
@@ -52,6 +53,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.sessionmaker = session_factory(settings)
     app.state.dispatcher = dispatcher_for(settings)
+    install_security(app, settings)  # keys, limits, hosts, CORS, body size, 503 on a lost database
     for module in (health, grains, jobs, assemblies):
         app.include_router(module.router)
     return app

@@ -16,6 +16,7 @@ from sandgen.catalog.queries import MAX_PAGE, FilterError
 from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
 from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
+from services.api.security import GenerateKey, claim_grains
 
 router = APIRouter(tags=["grains"])
 
@@ -36,7 +37,7 @@ def grain_out(row, request: Request) -> GrainOut:
 @router.post("/grains:generate", status_code=202, response_model=JobOut, operation_id="generate_grains",
              responses={422: {"description": "Invalid request (n out of range, unknown model, ...)"}})
 def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
-             settings: SettingsDep, dispatcher: DispatcherDep) -> JobOut:
+             settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey) -> JobOut:
     """Queue a generation job of `n` grains (202); poll the returned job URL."""
     from sandgen.runtime.pipeline import batch_seed
 
@@ -52,6 +53,7 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
     n_batches = len(jobs.batch_sizes(body.n, settings.sandgen_batch_size))
     job = jobs.create_generation_job(session, body.n, params, str(card.get("version", model_dir.name)),
                                      settings.sandgen_batch_size, [batch_seed(seed, i) for i in range(n_batches)])
+    claim_grains(session, key, job.id, body.n, settings)
     session.commit()
     dispatcher.submit_generation(job.id)
     out = job_out(session, job, request)

@@ -1,0 +1,240 @@
+"""Access control of the HTTP API: key dependencies, per-key limits, and the protective middleware.
+
+- `require_key(scope)`: a dependency for mutating routes. 401 without a valid key, 403 for a revoked
+  key or one without the scope, 429 + Retry-After over the key's requests per minute. Returns the
+  key's row, or None when keys are not required (embedded default on loopback).
+- `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
+  its grains against the key's queue cap (429 with the figures when over).
+- `install_security(app, settings)`: call in the app factory before the routers are included: keyed
+  reads (when configured), trusted hosts, CORS, the body-size limit (413), and 503 (never a hang or a
+  500) when the catalog database cannot be reached.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Annotated, Callable
+
+from fastapi import Depends, FastAPI, HTTPException, Request
+from fastapi.responses import JSONResponse
+from fastapi.security import APIKeyHeader
+from sqlalchemy.orm import Session
+
+from sandgen.catalog.keys_model import ApiKey
+from sandgen.config import Settings
+from sandgen.security import policy
+from sandgen.security.keystore import SCOPES, AuthError, authenticate
+from sandgen.security.quota import QuotaError, claim_job
+from sandgen.security.ratelimit import check_rate
+from services.api.deps import get_session  # the route's own session dependency: one session per request
+
+log = logging.getLogger("sandgen.security")
+
+KEY_HEADER = "X-API-Key"
+#: Seconds a client is told to wait when the catalog database is unreachable.
+DB_RETRY_AFTER_S = 5
+#: Paths never keyed (probes and the API's own documents).
+OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs", "/docs/oauth2-redirect", "/redoc")
+
+api_key_header = APIKeyHeader(name=KEY_HEADER, auto_error=False,
+                              description="API key (`sandgen keys create`); required on mutating routes in service mode.")
+
+
+def _settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def _check(request: Request, session: Session, token: str | None, scope: str) -> ApiKey | None:
+    """Authenticate `token` for `scope` and count the request against the key's rate limit."""
+    settings = _settings(request)
+    try:
+        key = authenticate(session, token, scope)
+    except AuthError as exc:
+        headers = {"WWW-Authenticate": KEY_HEADER} if exc.status == 401 else None
+        raise HTTPException(status_code=exc.status, detail=exc.message, headers=headers) from None
+    if session.dirty:  # last_used_at moved
+        session.commit()
+    url = policy.rate_limit_url(settings)
+    if url is not None:
+        limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
+        decision = check_rate(url, key.id, limit)
+        if decision.degraded:
+            log.warning("rate limiter unreachable at %s: request of key %s let through", url, key.prefix)
+        if not decision.allowed:
+            raise HTTPException(
+                status_code=429, detail=f"rate limit of {limit} requests per minute exceeded for this API key",
+                headers={"Retry-After": str(decision.retry_after_s), "X-RateLimit-Limit": str(limit),
+                         "X-RateLimit-Remaining": "0"})
+    request.state.api_key = key
+    return key
+
+
+def require_key(scope: str) -> Callable[..., ApiKey | None]:
+    """Dependency factory: the request's key, checked for `scope` (see the module docstring).
+
+    Parameters
+    ----------
+    scope : one of SCOPES (`generate`, `assemble`, `read`, `admin`).
+    """
+    if scope not in SCOPES:
+        raise ValueError(f"unknown scope {scope!r}")
+
+    def dependency(request: Request, session: Annotated[Session, Depends(get_session)],
+                   token: Annotated[str | None, Depends(api_key_header)]) -> ApiKey | None:
+        if not policy.keys_required(_settings(request)):
+            return None
+        return _check(request, session, token, scope)
+
+    dependency.__name__ = f"require_{scope}_key"
+    return dependency
+
+
+GenerateKey = Annotated[ApiKey | None, Depends(require_key("generate"))]
+AssembleKey = Annotated[ApiKey | None, Depends(require_key("assemble"))]
+AdminKey = Annotated[ApiKey | None, Depends(require_key("admin"))]
+
+
+def read_access(request: Request) -> None:
+    """App-wide dependency: a `read` key on GET routes when `SANDGEN_KEYS_FOR_READS` is on.
+
+    Reads the header itself (no OpenAPI security entry: reads are open by default). Mutating routes
+    are checked by their own `require_key` dependency.
+    """
+    settings = _settings(request)
+    if request.method not in ("GET", "HEAD") or request.url.path in OPEN_PATHS or not policy.reads_keyed(settings):
+        return
+    with request.app.state.sessionmaker() as session:
+        _check(request, session, request.headers.get(KEY_HEADER), "read")
+
+
+def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, settings: Settings) -> None:
+    """Count a new job's n grains against its key's queue cap, in the transaction creating the job.
+
+    No-op without a key (keys not required). Raises HTTPException 429 when over the cap; the caller's
+    transaction must then be rolled back (FastAPI's session dependency closes it uncommitted).
+    """
+    if key is None:
+        return
+    try:
+        claim_job(session, key, job_id, n, settings.sandgen_max_queued_grains)
+    except QuotaError as exc:
+        session.rollback()
+        raise HTTPException(status_code=429, detail=str(exc)) from None
+
+
+class BodySizeLimit:
+    """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed).
+
+    The body is read up to the limit before the app sees it (bounded memory), then replayed.
+    """
+
+    def __init__(self, app, max_bytes: int):
+        self.app, self.max_bytes = app, max_bytes
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        declared = dict(scope.get("headers") or ()).get(b"content-length")
+        if declared is not None:
+            try:
+                too_big = int(declared) > self.max_bytes
+            except ValueError:
+                return await self._refuse(scope, receive, send, 400, "invalid Content-Length header")
+            if too_big:
+                return await self._refuse(scope, receive, send, 413, self._message())
+        chunks, size = [], 0
+        while True:
+            message = await receive()
+            if message["type"] == "http.disconnect":
+                return
+            chunk = message.get("body", b"")
+            size += len(chunk)
+            if size > self.max_bytes:
+                return await self._refuse(scope, receive, send, 413, self._message())
+            chunks.append(chunk)
+            if not message.get("more_body", False):
+                break
+        body, replayed = b"".join(chunks), False
+
+        async def replay():
+            nonlocal replayed
+            if not replayed:
+                replayed = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()
+
+        return await self.app(scope, replay, send)
+
+    def _message(self) -> str:
+        return f"request body larger than {self.max_bytes} bytes"
+
+    @staticmethod
+    async def _refuse(scope, receive, send, status: int, detail: str):
+        await JSONResponse({"detail": detail}, status_code=status, headers={"Connection": "close"})(scope, receive, send)
+
+
+def _database_unavailable(request: Request, exc: Exception) -> JSONResponse:
+    log.warning("catalog database unavailable on %s %s: %s", request.method, request.url.path, exc)
+    return JSONResponse({"detail": "the catalog database is unavailable; retry later"}, status_code=503,
+                        headers={"Retry-After": str(DB_RETRY_AFTER_S)})
+
+
+_MESSAGE = {"type": "object", "properties": {"detail": {"type": "string"}}, "required": ["detail"],
+            "title": "Message"}
+_KEY_RESPONSES = {
+    "401": "No API key, or an invalid one (header X-API-Key)",
+    "403": "The API key is revoked or lacks the route's scope",
+    "429": "Over the key's requests per minute (Retry-After says when to come back) or its queued-grain cap",
+}
+
+
+def _document_responses(app: FastAPI, settings: Settings) -> None:
+    """Add the responses this module produces (401/403/429, 413, 503) to the app's OpenAPI document."""
+    build = app.openapi
+
+    def openapi() -> dict:
+        if app.openapi_schema:
+            return app.openapi_schema
+        schema = build()
+        schema.setdefault("components", {}).setdefault("schemas", {})["Message"] = _MESSAGE
+        ref = {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Message"}}}}
+        for path, operations in schema.get("paths", {}).items():
+            for method, op in operations.items():
+                responses = op.setdefault("responses", {})
+                keyed = bool(op.get("security")) or (
+                    method in ("get", "head") and path not in OPEN_PATHS and policy.reads_keyed(settings))
+                if keyed:
+                    for code, text in _KEY_RESPONSES.items():
+                        responses.setdefault(code, {"description": text, **ref})
+                if "requestBody" in op:
+                    responses.setdefault("413", {"description": "Request body too large", **ref})
+                if path != "/healthz":
+                    responses.setdefault("503", {"description": "The catalog database is unavailable", **ref})
+        return schema
+
+    app.openapi = openapi
+
+
+def install_security(app: FastAPI, settings: Settings) -> None:
+    """Add keyed reads, trusted hosts, CORS, the body limit and the 503 handler to an app.
+
+    Call before `include_router` (the read dependency applies to routes added afterwards).
+    """
+    from sqlalchemy import exc as sa_exc
+    from starlette.middleware.cors import CORSMiddleware
+    from starlette.middleware.trustedhost import TrustedHostMiddleware
+
+    app.router.dependencies.append(Depends(read_access))
+    _document_responses(app, settings)
+    for error in (sa_exc.OperationalError, sa_exc.InterfaceError, sa_exc.TimeoutError):
+        app.add_exception_handler(error, _database_unavailable)
+    # Middleware added last runs first: hosts are checked before CORS and the body is read.
+    app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes)
+    origins = policy.split_csv(settings.sandgen_cors_origins)
+    if origins:
+        app.add_middleware(CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST", "DELETE"],
+                           allow_headers=[KEY_HEADER, "Content-Type"],
+                           expose_headers=["Location", "Retry-After", "X-Next-Cursor"])
+    hosts = policy.split_csv(settings.sandgen_allowed_hosts) or ["*"]
+    if hosts != ["*"]:
+        app.add_middleware(TrustedHostMiddleware, allowed_hosts=hosts)
