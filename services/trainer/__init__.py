@@ -1,0 +1,1 @@
+"""Training entry points (autoencoder, diffusion) and ONNX export of the model directory."""

@@ -1,7 +1,236 @@
-"""`sandgen` commands of the model area."""
+"""`sandgen` commands of the model area: train, export, generate, compare, bench sampling."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
 
 import typer
+
+from sandgen.cliutil import emit, fail, progress_enabled
+
+train_app = typer.Typer(help="Train the autoencoder, then the diffusion model, into a model directory.", no_args_is_help=True)
+
+
+@train_app.command("autoencoder")
+def train_autoencoder_cmd(
+    data: Path = typer.Option(..., "--data", help="Grain folder of the training grains."),
+    out: Path = typer.Option(..., "--out", help="Model directory to write."),
+    preset: str = typer.Option("cpu", help="paper, cpu or tiny."),
+    epochs: Optional[int] = typer.Option(None, help="Override the preset's epochs."),
+    batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
+    lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
+    max_minutes: Optional[float] = typer.Option(None, help="Stop after the epoch that passes this wall time."),
+    threads: int = typer.Option(1, help="torch threads (1 keeps a core free for other work)."),
+    runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
+    seed: int = typer.Option(0, help="Split, augmentation and shuffling seed."),
+    resume: bool = typer.Option(True, help="Continue from the run's checkpoint when there is one."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Train the point-cloud autoencoder (Chamfer loss) and write autoencoder.pt, node2vec.npy, model.json."""
+    from sandgen.model.presets import PRESETS
+    from services.trainer.autoencoder import train_autoencoder
+
+    if preset not in PRESETS:
+        fail(f"unknown preset {preset!r}: one of {', '.join(PRESETS)}")
+    if not (data / "manifest.csv").is_file():
+        fail(f"{data} is not a grain folder (no manifest.csv)")
+    try:
+        block = train_autoencoder(data, out, preset=preset, run_dir=runs, epochs=epochs, batch_size=batch_size, lr=lr,
+                                  max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    emit(block, as_json, f"autoencoder: {block['epochs']} epochs, val Chamfer {block['val_chamfer']:.3e} "
+                         f"({block['val_chamfer_mm2']:.3e} mm^2), size ratio {block['val_size_ratio']:.3f}")
+
+
+@train_app.command("diffusion")
+def train_diffusion_cmd(
+    data: Path = typer.Option(..., "--data", help="Grain folder the autoencoder was trained on."),
+    out: Path = typer.Option(..., "--out", help="Model directory holding the trained autoencoder."),
+    preset: str = typer.Option("cpu", help="paper, cpu or tiny."),
+    steps: Optional[int] = typer.Option(None, help="Override the preset's training steps."),
+    batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
+    lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
+    max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this wall time."),
+    threads: int = typer.Option(1, help="torch threads."),
+    runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
+    seed: int = typer.Option(0, help="Batch and noise seed."),
+    resume: bool = typer.Option(True, help="Continue from the run's checkpoint when there is one."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Train the latent denoiser (improved DDPM, hybrid loss, EMA) and write denoiser.pt and model.json."""
+    from sandgen.model.presets import PRESETS
+    from services.trainer.diffusion import train_diffusion
+
+    if preset not in PRESETS:
+        fail(f"unknown preset {preset!r}: one of {', '.join(PRESETS)}")
+    try:
+        block = train_diffusion(data, out, preset=preset, run_dir=runs, steps=steps, batch_size=batch_size, lr=lr,
+                                max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    emit(block, as_json, f"diffusion: {block['steps']} steps in {block['wall_s']} s, final loss {block['final_loss']}")
+
+
+def export_cmd(
+    model_dir: Path = typer.Argument(..., help="Trained model directory."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Export the decoder and the denoiser to ONNX (opset 17, dynamic batch)."""
+    from services.trainer.export import export_model
+
+    try:
+        result = export_model(model_dir)
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    emit(result, as_json, f"wrote {result['decoder']} and {result['denoiser']}")
+
+
+def generate_cmd(
+    n: int = typer.Option(..., "--n", help="Number of grains."),
+    seed: int = typer.Option(0, "--seed", help="Seed: same seed, same grains (whatever the backend)."),
+    out: Path = typer.Option(..., "--out", help="Grain folder to write."),
+    steps: Optional[int] = typer.Option(None, "--steps", help="Sampling steps K (default from model.json)."),
+    sampler: Optional[str] = typer.Option(None, "--sampler", help="ancestral, respaced or ddim (default from model.json)."),
+    backend: str = typer.Option("onnx", "--backend", help="onnx (default) or torch (reference)."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Model directory (default: the shipped model)."),
+    batch_size: int = typer.Option(128, help="Grains per network call."),
+    threads: Optional[int] = typer.Option(None, help="Backend threads (default: the backend's)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Generate grains: sample latents, decode, back to mm, mesh, measure; write a grain folder."""
+    import time
+
+    from sandgen.data.folder import write_grain_folder
+    from sandgen.geometry.stats import summary
+    from sandgen.model.samplers import SAMPLERS
+    from sandgen.runtime import load_sampler
+    from sandgen.runtime.pipeline import make_grains
+
+    if n < 1:
+        fail("--n must be at least 1")
+    if sampler is not None and sampler not in SAMPLERS:
+        fail(f"unknown sampler {sampler!r}: one of {', '.join(SAMPLERS)}")
+    if steps is not None and not 1 <= steps <= 1000:
+        fail("--steps must be in 1..1000")
+    if backend not in ("onnx", "torch"):
+        fail(f"unknown backend {backend!r}: onnx or torch")
+    try:
+        smp = load_sampler(model, backend=backend, threads=threads)
+    except (FileNotFoundError, ValueError) as exc:
+        fail(str(exc))
+    started = time.perf_counter()
+    grains = make_grains(smp, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size, progress=progress_enabled())
+    wall = time.perf_counter() - started
+    names = [f"gen_{seed}_{g.sample_index:06d}" for g in grains]
+    meta = {"kind": "generated", "model_version": smp.model_version, "model_dir": str(smp.model_dir), "seed": seed,
+            "sampler": sampler or smp.default_sampler, "steps": steps or smp.default_steps, "backend": backend}
+    write_grain_folder(out, names, [(g.vertices, g.faces) for g in grains], meta,
+                       extra_columns={"outcome": [g.outcome for g in grains], "sample_index": [g.sample_index for g in grains]},
+                       metrics=[g.metrics for g in grains])
+    m = [g.metrics for g in grains]
+    stats = summary([r["D"] for r in m], [r["C"] for r in m], [r["F"] for r in m], [r["E"] for r in m])
+    result = {**meta, "out": str(out), "count": n, "wall_s": round(wall, 2),
+              "outcomes": {o: sum(g.outcome == o for g in grains) for o in sorted({g.outcome for g in grains})}, **stats}
+    emit(result, as_json, f"wrote {n} grains to {out} in {wall:.1f} s (mean D {stats['size']['mean']:.4f} mm)")
+
+
+def compare_cmd(
+    generated: Path = typer.Argument(..., help="Grain folder of generated grains."),
+    reference: Path = typer.Argument(..., help="Grain folder of the reference (training) grains."),
+    grains: int = typer.Option(256, help="Grains per set in the point-cloud metrics."),
+    points: int = typer.Option(256, help="Points per grain in the point-cloud metrics."),
+    heldout: Optional[Path] = typer.Option(None, help="Held-out grains (not trained on) for the memorisation baseline."),
+    plots: Optional[Path] = typer.Option(None, help="Folder for gradation.png and ternary.png."),
+    seed: int = typer.Option(0, help="Subsampling seed."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Compare generated grains with reference grains: the paper's tables, KS, MMD/COV/1-NNA-CD, memorisation."""
+    from sandgen.model.evaluation import compare_folders
+
+    for d in (generated, reference, *([heldout] if heldout else [])):
+        if not (d / "manifest.csv").is_file():
+            fail(f"{d} is not a grain folder (no manifest.csv)")
+    if grains < 2 or points < 1:
+        fail("--grains must be at least 2 and --points at least 1")
+    try:
+        res = compare_folders(generated, reference, n_grains=grains, n_points=points, seed=seed, heldout=heldout, plots=plots)
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    emit(res, as_json, _compare_text(res))
+
+
+def _compare_text(res: dict) -> str:
+    """The side-by-side table of `sandgen compare`."""
+    lines = [f"{'statistic':<12}{'reference':>12}{'generated':>12}{'gap':>10}"]
+    for k, gap in res["size_rel_diff"].items():
+        lines.append(f"{k:<12}{res['reference']['size'][k]:>12.4f}{res['generated']['size'][k]:>12.4f}{100 * gap:>9.1f}%")
+    for k, gap in res["shape_abs_diff"].items():
+        lines.append(f"{k:<12}{res['reference']['shape'][k]:>12.3f}{res['generated']['shape'][k]:>12.3f}{gap:>+10.3f}")
+    g = res["generated"]["size"]
+    lines.append(f"outside the reference D range: {g['out_of_range']} ({g['out_of_range_pct']:.2f} %)")
+    lines.append("KS: " + ", ".join(f"{k} {v['statistic']:.3f}" for k, v in res["ks"].items()))
+    pc = res["point_cloud"]
+    lines.append(f"MMD-CD {pc['mmd_cd']:.3e} mm^2, COV-CD {100 * pc['cov_cd']:.1f} %, 1-NNA-CD {100 * pc['nna_cd']:.1f} %")
+    mem = res["memorisation"]
+    lines.append(f"memorisation: nearest-training-grain CD median {mem['generated_nn_cd_median']:.3e} vs "
+                 f"{mem['baseline_nn_cd_median']:.3e} ({mem['baseline']}), ratio {mem['ratio']:.2f}")
+    acc = res["acceptance"]
+    lines.append("acceptance: " + ("passed" if acc["passed"] else "FAILED on " + ", ".join(acc["failing"])))
+    return "\n".join(lines)
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
+    app.add_typer(train_app, name="train")
+    app.command("export")(export_cmd)
+    app.command("generate")(generate_cmd)
+    app.command("compare")(compare_cmd)
+    _register_bench(bench)
+
+
+def bench_sampling_cmd(
+    model: Optional[Path] = typer.Option(None, "--model", help="Model directory (default: the shipped model)."),
+    reference: Path = typer.Option(Path("data/f50"), "--reference", help="Training grains for the quality curve."),
+    n: int = typer.Option(512, "--n", help="Grains generated per K for the quality curve."),
+    ks: str = typer.Option("250,100,50,25,10", "--ks", help="Comma-separated step counts K."),
+    samplers: Optional[str] = typer.Option(None, "--samplers", help="Comma-separated samplers for the curve (default: the model's)."),
+    threads: int = typer.Option(1, help="Threads for both backends (the same for a fair ratio)."),
+    timing_steps: int = typer.Option(3, help="Timed U-Net steps of the paper's method."),
+    seed: int = typer.Option(0, help="Sampling seed."),
+    write_card: bool = typer.Option(False, help="Store the suggested default K and the figures in model.json."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Per-grain sampling cost: the paper's method (torch U-Net, ancestral 1,000 steps) against the
+    default (onnxruntime, K steps), side by side in this run, and quality against K."""
+    from sandgen.runtime.bench import bench_sampling
+
+    try:
+        k_list = [int(k) for k in ks.split(",") if k.strip()]
+    except ValueError:
+        fail(f"--ks must be comma-separated integers, got {ks!r}")
+    if not k_list or any(not 1 <= k <= 1000 for k in k_list):
+        fail("--ks values must be in 1..1000")
+    if not (reference / "manifest.csv").is_file():
+        fail(f"{reference} is not a grain folder (make it with: sandgen synth --n 1542 --seed 0 --out {reference})")
+    try:
+        res = bench_sampling(model, reference, n=n, ks=k_list, samplers=samplers.split(",") if samplers else None,
+                             threads=threads, timing_steps=timing_steps, seed=seed, write_card=write_card,
+                             progress=progress_enabled())
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    lines = [f"paper method (torch U-Net, ancestral 1000): {res['paper']['per_step_s']:.3f} s/step at batch 128, "
+             f"{res['paper']['per_grain_s']:.3f} s/grain",
+             f"default ({res['default']['backend']}, {res['default']['sampler']} K={res['default']['steps']}): "
+             f"{res['default']['per_grain_s']:.5f} s/grain; ratio {res['ratio']:.0f}x"]
+    for row in res["curve"]:
+        lines.append(f"  {row['sampler']:>9} K={row['steps']:<4} {row['per_grain_s']:.5f} s/grain  worst size gap "
+                     f"{100 * row['worst_size_gap']:.1f}%  worst shape gap {row['worst_shape_gap']:.3f}  "
+                     f"out of range {row['out_of_range']}  KS(D) {row['ks_D']:.3f}  passed {row['passed']}")
+    lines.append(f"suggested default: {res['suggested']['sampler']} K={res['suggested']['steps']}")
+    emit(res, as_json, "\n".join(lines))
+
+
+def _register_bench(bench: typer.Typer) -> None:
+    bench.command("sampling")(bench_sampling_cmd)

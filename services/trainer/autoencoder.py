@@ -1,0 +1,154 @@
+"""Training of the point-cloud autoencoder (Chamfer loss, Adam, ReduceLROnPlateau), resumable."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm.auto import tqdm
+
+from sandgen.data import node2vec, preprocess
+from sandgen.data.folder import load_points
+from sandgen.geometry.template import sphere_template
+from sandgen.model.autoencoder import PointAutoencoder
+from sandgen.model.card import save_weights, update_card
+from sandgen.model.chamfer import chamfer
+from sandgen.model.presets import get_preset
+from services.trainer.common import load_checkpoint, save_checkpoint, set_threads
+
+CHECKPOINT = "autoencoder_ckpt.pt"
+
+
+def prepare(points_mm: np.ndarray, features: np.ndarray, scale_mm: float, seed: int, train_fraction: float = 0.8):
+    """Normalised, rotation-augmented inputs and targets, split 80/20.
+
+    Parameters
+    ----------
+    points_mm : (N, n, 3) grains in mm; features : (n, 8) node2vec features; scale_mm : global scale.
+
+    Returns
+    -------
+    dict with `train_x` (Nt, 11, n), `train_y` (Nt, n, 3), `val_x`, `val_y` (float32 tensors).
+    """
+    rng = np.random.default_rng(seed)
+    clouds = preprocess.augment_rotations(preprocess.normalise(points_mm, scale_mm), rng)
+    inputs = preprocess.model_inputs(clouds, features)
+    train, val = preprocess.split_indices(len(clouds), train_fraction, rng)
+    t = torch.from_numpy
+    return {"train_x": t(inputs[train]), "train_y": t(clouds[train]), "val_x": t(inputs[val]), "val_y": t(clouds[val])}
+
+
+@torch.no_grad()
+def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, batch_size: int = 128) -> dict:
+    """Mean Chamfer distance (model units squared) and mean size ratio (RMS radius, recon / input)."""
+    model.eval()
+    cd, ratio = [], []
+    for i in range(0, len(x), batch_size):
+        rec = model(x[i : i + batch_size])
+        tgt = y[i : i + batch_size]
+        cd.append(chamfer(rec, tgt))
+        rms = lambda p: (p - p.mean(1, keepdim=True)).pow(2).sum(-1).mean(1).sqrt()
+        ratio.append(rms(rec) / rms(tgt))
+    return {"chamfer": float(torch.cat(cd).mean()), "size_ratio": float(torch.cat(ratio).mean())}
+
+
+def train_autoencoder(
+    data_dir: Path,
+    model_dir: Path,
+    preset: str = "cpu",
+    run_dir: Path | None = None,
+    epochs: int | None = None,
+    batch_size: int | None = None,
+    lr: float | None = None,
+    max_minutes: float | None = None,
+    threads: int = 1,
+    seed: int = 0,
+    resume: bool = True,
+    progress: bool = True,
+) -> dict:
+    """Train the autoencoder on a grain folder and write autoencoder.pt, node2vec.npy and the card.
+
+    Parameters
+    ----------
+    data_dir : grain folder of the training grains (one vertex count, template connectivity).
+    model_dir : model directory to write; run_dir : checkpoints and log (default runs/<model name>).
+    epochs, batch_size, lr : override the preset's; max_minutes : stop after the epoch that passes it.
+    threads : torch threads; seed : split, augmentation and shuffling; resume : continue a checkpoint.
+
+    Returns
+    -------
+    The card's training.autoencoder block (epochs, wall time, train/validation Chamfer, size ratio).
+    """
+    set_threads(threads)
+    cfg = get_preset(preset)["autoencoder"]
+    epochs = epochs or cfg["epochs"]
+    batch_size = batch_size or cfg["batch_size"]
+    lr = lr or cfg["lr"]
+    model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
+    points = load_points(data_dir)
+    n = points.shape[1]
+    template = sphere_template(n)
+    feats = node2vec.load_or_compute(model_dir / "node2vec.npy", template.faces, n, seed=seed)
+    scale = preprocess.fit_scale(points)
+    data = prepare(points, feats, scale, seed)
+
+    torch.manual_seed(seed)
+    model = PointAutoencoder(n_points=n, in_channels=3 + feats.shape[1])
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, factor=0.99, patience=5)
+    start_epoch, history, wall, best = 0, [], 0.0, None
+    ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
+    if ckpt is not None:
+        model.load_state_dict(ckpt["model"])
+        opt.load_state_dict(ckpt["optimizer"])
+        sched.load_state_dict(ckpt["scheduler"])
+        start_epoch, history, wall, best = ckpt["epoch"], ckpt["history"], ckpt["wall_s"], ckpt["best"]
+
+    n_train = len(data["train_x"])
+    started = time.perf_counter() - wall
+    bar = tqdm(range(start_epoch, epochs), initial=start_epoch, total=epochs, desc="autoencoder", disable=not progress)
+    for epoch in bar:
+        model.train()
+        order = torch.from_numpy(np.random.default_rng([seed, epoch]).permutation(n_train))
+        total = 0.0
+        for i in range(0, n_train, batch_size):
+            idx = order[i : i + batch_size]
+            loss = chamfer(model(data["train_x"][idx]), data["train_y"][idx]).mean()
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += float(loss.detach()) * len(idx)
+        val = evaluate(model, data["val_x"], data["val_y"])
+        sched.step(val["chamfer"])
+        record = {"epoch": epoch + 1, "train_chamfer": total / n_train, "val_chamfer": val["chamfer"],
+                  "val_size_ratio": val["size_ratio"], "lr": opt.param_groups[0]["lr"]}
+        history.append(record)
+        if best is None or val["chamfer"] < best["val_chamfer"]:
+            best = {**record, "state": {k: v.clone() for k, v in model.state_dict().items()}}
+        wall = time.perf_counter() - started
+        save_checkpoint(run_dir / CHECKPOINT, {"model": model.state_dict(), "optimizer": opt.state_dict(),
+                                               "scheduler": sched.state_dict(), "epoch": epoch + 1,
+                                               "history": history, "wall_s": wall, "best": best})
+        bar.set_postfix(train=f"{record['train_chamfer']:.2e}", val=f"{val['chamfer']:.2e}", size=f"{val['size_ratio']:.3f}")
+        with open(run_dir / "autoencoder.log", "a") as log:
+            log.write(f"{record}\n")
+        if max_minutes is not None and wall > 60 * max_minutes:
+            break
+
+    model.load_state_dict(best["state"])
+    train_eval = evaluate(model, data["train_x"], data["train_y"])
+    val_eval = evaluate(model, data["val_x"], data["val_y"])
+    save_weights(model, model_dir / "autoencoder.pt", half=False)
+    block = {
+        "epochs": history[-1]["epoch"], "best_epoch": best["epoch"], "batch_size": batch_size, "lr": lr,
+        "wall_s": round(wall, 1), "threads": threads,
+        "train_clouds": n_train, "val_clouds": len(data["val_x"]),
+        "train_chamfer": train_eval["chamfer"], "val_chamfer": val_eval["chamfer"],
+        "train_chamfer_mm2": train_eval["chamfer"] * scale**2, "val_chamfer_mm2": val_eval["chamfer"] * scale**2,
+        "val_size_ratio": val_eval["size_ratio"],
+    }
+    update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
+                n_points=n, training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
+    return block

@@ -1,0 +1,151 @@
+"""Training of the latent denoiser with the improved-DDPM hybrid loss, EMA, resumable."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm.auto import tqdm
+
+from sandgen.data import preprocess
+from sandgen.data.folder import load_points
+from sandgen.model.autoencoder import PointAutoencoder
+from sandgen.model.card import load_weights, read_card, save_weights, update_card
+from sandgen.model.denoisers import build_denoiser, n_parameters
+from sandgen.model.diffusion import GaussianDiffusion, linear_betas
+from sandgen.model.presets import get_preset
+from services.trainer.common import EMA, load_checkpoint, model_version, save_checkpoint, set_threads
+
+CHECKPOINT = "diffusion_ckpt.pt"
+
+
+def load_autoencoder(model_dir: Path) -> PointAutoencoder:
+    """The trained autoencoder of a model directory (float32, eval mode)."""
+    card = read_card(model_dir)
+    n = card.get("n_points")
+    if n is None:
+        raise FileNotFoundError(f"{model_dir} has no trained autoencoder (train it first)")
+    feats = np.load(Path(model_dir) / "node2vec.npy")
+    return load_weights(PointAutoencoder(n_points=n, in_channels=3 + feats.shape[1]), Path(model_dir) / "autoencoder.pt")
+
+
+@torch.no_grad()
+def encode_grains(model_dir: Path, points_mm: np.ndarray, batch_size: int = 256) -> np.ndarray:
+    """Latents of grains with the model's autoencoder and saved node2vec features.
+
+    Parameters
+    ----------
+    points_mm : (N, n, 3) grains in mm (vertex i along template direction i).
+
+    Returns
+    -------
+    (N, 784) float32 latents (not normalised).
+    """
+    card = read_card(model_dir)
+    ae = load_autoencoder(model_dir)
+    feats = np.load(Path(model_dir) / "node2vec.npy")
+    x = preprocess.model_inputs(preprocess.normalise(points_mm, card["scale_mm"]), feats)
+    return np.concatenate([ae.encode(torch.from_numpy(x[i : i + batch_size])).numpy() for i in range(0, len(x), batch_size)])
+
+
+def train_diffusion(
+    data_dir: Path,
+    model_dir: Path,
+    preset: str = "cpu",
+    run_dir: Path | None = None,
+    steps: int | None = None,
+    batch_size: int | None = None,
+    lr: float | None = None,
+    max_minutes: float | None = None,
+    threads: int = 1,
+    seed: int = 0,
+    resume: bool = True,
+    checkpoint_every: int = 250,
+    progress: bool = True,
+) -> dict:
+    """Train the denoiser on the latents of the original (unaugmented) grains; write denoiser.pt (EMA).
+
+    Parameters
+    ----------
+    data_dir : the grain folder the autoencoder was trained on (its hash is checked).
+    model_dir : model directory holding the trained autoencoder; run_dir : checkpoints (runs/<name>).
+    steps, batch_size, lr : override the preset's; max_minutes : stop early once past it.
+    threads, seed, resume, checkpoint_every : run settings.
+
+    Returns
+    -------
+    The card's training.diffusion block.
+    """
+    set_threads(threads)
+    cfg = get_preset(preset)
+    dcfg = cfg["diffusion"]
+    steps = steps or dcfg["steps"]
+    batch_size = batch_size or dcfg["batch_size"]
+    lr = lr or dcfg["lr"]
+    model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
+    card = read_card(model_dir)
+    points = load_points(data_dir)
+    if card.get("dataset_hash") != preprocess.dataset_hash(points):
+        raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
+    z = encode_grains(model_dir, points)
+    latent_mean, latent_std = float(z.mean()), float(z.std())
+    x0_all = torch.from_numpy((z - latent_mean) / latent_std)
+
+    diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
+    torch.manual_seed(seed)
+    net = build_denoiser(cfg["denoiser"])
+    opt = torch.optim.Adam(net.parameters(), lr=lr)
+    ema = EMA(net, dcfg["ema"])
+    step, history, wall = 0, [], 0.0
+    ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
+    if ckpt is not None:
+        net.load_state_dict(ckpt["model"])
+        opt.load_state_dict(ckpt["optimizer"])
+        ema.shadow = ckpt["ema"]
+        step, history, wall = ckpt["step"], ckpt["history"], ckpt["wall_s"]
+
+    started = time.perf_counter() - wall
+    bar = tqdm(total=steps, initial=step, desc="diffusion", disable=not progress)
+    window = []
+    net.train()
+    while step < steps:
+        rng = np.random.default_rng([seed, step])
+        idx = torch.from_numpy(rng.integers(0, len(x0_all), batch_size))
+        t = torch.from_numpy(rng.integers(0, diffusion.num_timesteps, batch_size))
+        noise = torch.from_numpy(rng.standard_normal((batch_size, x0_all.shape[1])).astype(np.float32))
+        losses = diffusion.training_losses(net, x0_all[idx], t, noise)
+        loss = losses["loss"].mean()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        ema.update(net)
+        step += 1
+        bar.update(1)
+        window.append((float(loss), float(losses["mse"].mean()), float(losses["vb"].mean())))
+        if step % checkpoint_every == 0 or step == steps:
+            wall = time.perf_counter() - started
+            mean = np.mean(window, axis=0)
+            window = []
+            history.append({"step": step, "loss": float(mean[0]), "mse": float(mean[1]), "vb": float(mean[2]), "wall_s": round(wall, 1)})
+            bar.set_postfix(loss=f"{mean[0]:.4f}", mse=f"{mean[1]:.4f}")
+            save_checkpoint(run_dir / CHECKPOINT, {"model": net.state_dict(), "optimizer": opt.state_dict(),
+                                                   "ema": ema.shadow, "step": step, "history": history, "wall_s": wall})
+            with open(run_dir / "diffusion.log", "a") as log:
+                log.write(f"{history[-1]}\n")
+            if max_minutes is not None and wall > 60 * max_minutes:
+                break
+    bar.close()
+    wall = time.perf_counter() - started
+
+    ema.copy_to(net)
+    save_weights(net, model_dir / "denoiser.pt", half=True)
+    block = {"steps": step, "batch_size": batch_size, "lr": lr, "ema": dcfg["ema"], "wall_s": round(wall, 1),
+             "threads": threads, "grains": len(points), "parameters": n_parameters(net),
+             "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
+    update_card(model_dir, version=model_version(preset, card["dataset_hash"]), preset=preset,
+                latent_mean=latent_mean, latent_std=latent_std, denoiser=cfg["denoiser"],
+                diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)"},
+                training={"data": str(data_dir), "diffusion": block})
+    return block

@@ -1,0 +1,90 @@
+"""node2vec features of a mesh graph (PecanPy), computed once per connectivity and cached.
+
+All grains share one template connectivity (vertex i along template direction i), so the features
+depend on the template's faces alone: compute them once, save them with the model (node2vec.npy)
+and always encode with the saved array (a recomputation gives other axes).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+N2V_DIMS = 8
+N2V_WALKS = 10
+N2V_WALK_LENGTH = 80
+N2V_WINDOW = 10
+
+
+def mesh_edges(faces: np.ndarray) -> np.ndarray:
+    """Unique undirected edges of a triangle mesh.
+
+    Parameters
+    ----------
+    faces : (m, 3) int array of vertex indices.
+
+    Returns
+    -------
+    (e, 2) int64 array, each edge once with the smaller index first.
+    """
+    faces = np.asarray(faces, dtype=np.int64)
+    if faces.ndim != 2 or faces.shape[1] != 3:
+        raise ValueError(f"faces must be (m, 3), got {faces.shape}")
+    pairs = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    pairs.sort(axis=1)
+    return np.unique(pairs, axis=0)
+
+
+def node2vec_features(
+    faces: np.ndarray,
+    n_vertices: int,
+    dims: int = N2V_DIMS,
+    num_walks: int = N2V_WALKS,
+    walk_length: int = N2V_WALK_LENGTH,
+    window: int = N2V_WINDOW,
+    seed: int = 0,
+    workers: int = 1,
+) -> np.ndarray:
+    """node2vec embedding (p = q = 1) of the mesh graph given by `faces`.
+
+    Parameters
+    ----------
+    faces : (m, 3) int array; n_vertices : number of graph nodes (every vertex must be in a face).
+    dims, num_walks, walk_length, window : node2vec settings (the paper's: 8, 10, 80, 10).
+    seed : random state of the walks and of the skip-gram training; workers : threads.
+
+    Returns
+    -------
+    (n_vertices, dims) float32 array, row i the features of vertex i.
+    """
+    from pecanpy import pecanpy
+
+    edges = mesh_edges(faces)
+    if edges.size == 0 or edges.max() >= n_vertices:
+        raise ValueError("faces index vertices outside 0..n_vertices-1")
+    adj = np.zeros((n_vertices, n_vertices), dtype=np.float32)
+    adj[edges[:, 0], edges[:, 1]] = 1.0
+    adj[edges[:, 1], edges[:, 0]] = 1.0
+    if (adj.sum(axis=1) == 0).any():
+        raise ValueError("some vertices belong to no face")
+    graph = pecanpy.PreComp.from_mat(
+        adj, [str(i) for i in range(n_vertices)], p=1, q=1, workers=workers, verbose=False, random_state=seed
+    )
+    emb = graph.embed(dim=dims, num_walks=num_walks, walk_length=walk_length, window_size=window)
+    order = np.argsort(np.array([int(name) for name in graph.nodes]))
+    return np.asarray(emb, dtype=np.float32)[order]
+
+
+def load_or_compute(path: Path, faces: np.ndarray, n_vertices: int, seed: int = 0) -> np.ndarray:
+    """The features saved at `path` (n_vertices, 8), computing and saving them when absent."""
+    path = Path(path)
+    if path.exists():
+        feats = np.load(path)
+        if feats.shape != (n_vertices, N2V_DIMS):
+            raise ValueError(f"{path} holds features of shape {feats.shape}, expected ({n_vertices}, {N2V_DIMS})")
+        return feats.astype(np.float32)
+    feats = node2vec_features(faces, n_vertices, seed=seed)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.save(path, feats)
+    return feats

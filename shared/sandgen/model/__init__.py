@@ -1,0 +1,1 @@
+"""The latent diffusion model: point-cloud autoencoder, improved DDPM, denoisers, samplers."""

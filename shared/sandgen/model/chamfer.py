@@ -1,0 +1,57 @@
+"""Chamfer distance between batched point clouds (squared distances, mean each way)."""
+
+from __future__ import annotations
+
+import torch
+
+
+def pairwise_sq_dist(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """Squared Euclidean distances between every point of a and every point of b.
+
+    Parameters
+    ----------
+    a : (B, n, 3); b : (B, m, 3).
+
+    Returns
+    -------
+    (B, n, m) tensor, clamped at zero.
+    """
+    aa = (a * a).sum(-1, keepdim=True)
+    bb = (b * b).sum(-1).unsqueeze(1)
+    return (aa + bb - 2.0 * a @ b.transpose(1, 2)).clamp_min(0.0)
+
+
+def chamfer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """Chamfer distance per pair of clouds: mean over a of min squared distance to b, plus the reverse.
+
+    Parameters
+    ----------
+    a : (B, n, 3); b : (B, m, 3), same unit.
+
+    Returns
+    -------
+    (B,) tensor in that unit squared.
+    """
+    d = pairwise_sq_dist(a, b)
+    return d.min(dim=2).values.mean(dim=1) + d.min(dim=1).values.mean(dim=1)
+
+
+def chamfer_matrix(a: torch.Tensor, b: torch.Tensor, block: int = 64) -> torch.Tensor:
+    """Chamfer distance between every cloud of a and every cloud of b.
+
+    Parameters
+    ----------
+    a : (N, n, 3); b : (M, m, 3); block : rows of a handled at once.
+
+    Returns
+    -------
+    (N, M) tensor.
+    """
+    rows = []
+    for i in range(0, len(a), block):
+        ai = a[i : i + block]
+        na, nb = len(ai), len(b)
+        pa = ai.unsqueeze(1).expand(na, nb, *ai.shape[1:]).reshape(na * nb, *ai.shape[1:])
+        pb = b.unsqueeze(0).expand(na, nb, *b.shape[1:]).reshape(na * nb, *b.shape[1:])
+        rows.append(chamfer(pa, pb).reshape(na, nb))
+    return torch.cat(rows)

@@ -1,0 +1,165 @@
+"""Improved DDPM (Nichol & Dhariwal 2021) over flat latents: schedules, posterior, hybrid loss.
+
+One object knows the process; the network knows nothing about diffusion. Respacing (`respace`)
+builds a new process over a subset of the timesteps, whose `timestep_map` translates its steps
+back to the timesteps the network was trained on. Samplers are plain functions (samplers.py).
+
+Shapes: x is (B, ...) (the latents are (B, 784)); t is (B,) int64 in 0..num_timesteps-1.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+
+VLB_WEIGHT = 0.001  # lambda of L_hybrid = L_simple + lambda * L_vlb
+
+
+def linear_betas(num_timesteps: int = 1000) -> np.ndarray:
+    """The linear schedule of Ho et al., scaled to `num_timesteps` as in improved DDPM: (T,) float64."""
+    scale = 1000.0 / num_timesteps
+    return np.linspace(scale * 1e-4, scale * 0.02, num_timesteps, dtype=np.float64)
+
+
+def normal_kl(mean1, logvar1, mean2, logvar2) -> torch.Tensor:
+    """KL(N(mean1, e^logvar1) || N(mean2, e^logvar2)) elementwise, in nats."""
+    return 0.5 * (-1.0 + logvar2 - logvar1 + torch.exp(logvar1 - logvar2) + (mean1 - mean2) ** 2 * torch.exp(-logvar2))
+
+
+def gaussian_nll(x, mean, logvar) -> torch.Tensor:
+    """-log N(x; mean, e^logvar) elementwise, in nats (the continuous t = 0 likelihood)."""
+    return 0.5 * (math.log(2.0 * math.pi) + logvar + (x - mean) ** 2 * torch.exp(-logvar))
+
+
+def mean_flat(x: torch.Tensor) -> torch.Tensor:
+    """Mean over all but the batch dimension: (B, ...) -> (B,)."""
+    return x.reshape(len(x), -1).mean(dim=1)
+
+
+class GaussianDiffusion:
+    """The forward process q and the learned reverse process p of improved DDPM.
+
+    Parameters
+    ----------
+    betas : (K,) float64 noise schedule.
+    timestep_map : (K,) int64 network timesteps of the K steps (identity when None).
+    """
+
+    def __init__(self, betas: np.ndarray, timestep_map: np.ndarray | None = None):
+        betas = np.asarray(betas, dtype=np.float64)
+        if betas.ndim != 1 or not ((betas > 0) & (betas <= 1)).all():
+            raise ValueError("betas must be a 1-D array in (0, 1]")
+        self.betas = betas
+        self.num_timesteps = len(betas)
+        self.timestep_map = np.arange(len(betas)) if timestep_map is None else np.asarray(timestep_map, dtype=np.int64)
+        alphas = 1.0 - betas
+        self.alphas_cumprod = np.cumprod(alphas)
+        self.alphas_cumprod_prev = np.append(1.0, self.alphas_cumprod[:-1])
+        self.sqrt_alphas_cumprod = np.sqrt(self.alphas_cumprod)
+        self.sqrt_one_minus_alphas_cumprod = np.sqrt(1.0 - self.alphas_cumprod)
+        self.sqrt_recip_alphas_cumprod = np.sqrt(1.0 / self.alphas_cumprod)
+        self.sqrt_recipm1_alphas_cumprod = np.sqrt(1.0 / self.alphas_cumprod - 1.0)
+        self.posterior_variance = betas * (1.0 - self.alphas_cumprod_prev) / (1.0 - self.alphas_cumprod)
+        # the posterior variance is 0 at t = 0: clip its log to the value at t = 1
+        self.posterior_log_variance_clipped = np.log(np.append(self.posterior_variance[1], self.posterior_variance[1:]))
+        self.posterior_mean_coef1 = betas * np.sqrt(self.alphas_cumprod_prev) / (1.0 - self.alphas_cumprod)
+        self.posterior_mean_coef2 = (1.0 - self.alphas_cumprod_prev) * np.sqrt(alphas) / (1.0 - self.alphas_cumprod)
+
+    @staticmethod
+    def _at(arr: np.ndarray, t: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+        """arr[t] as a (B, 1, ...) tensor broadcastable to x, in x's dtype."""
+        vals = torch.from_numpy(arr[t.cpu().numpy()]).to(dtype=x.dtype, device=x.device)
+        return vals.reshape(len(t), *([1] * (x.ndim - 1)))
+
+    def model_timesteps(self, t: torch.Tensor) -> torch.Tensor:
+        """(B,) steps of this process -> (B,) int64 timesteps the network was trained on."""
+        return torch.from_numpy(self.timestep_map[t.cpu().numpy()]).to(torch.int64)
+
+    def q_sample(self, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
+        """Sample x_t ~ q(x_t | x_0): (B, ...) -> (B, ...)."""
+        return self._at(self.sqrt_alphas_cumprod, t, x0) * x0 + self._at(self.sqrt_one_minus_alphas_cumprod, t, x0) * noise
+
+    def q_posterior(self, x0: torch.Tensor, xt: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Mean and clipped log variance of q(x_{t-1} | x_t, x_0), each (B, ...)."""
+        mean = self._at(self.posterior_mean_coef1, t, xt) * x0 + self._at(self.posterior_mean_coef2, t, xt) * xt
+        return mean, self._at(self.posterior_log_variance_clipped, t, xt).expand_as(xt)
+
+    def predict_x0(self, xt: torch.Tensor, t: torch.Tensor, eps: torch.Tensor) -> torch.Tensor:
+        """x_0 implied by x_t and the predicted noise: (B, ...)."""
+        return self._at(self.sqrt_recip_alphas_cumprod, t, xt) * xt - self._at(self.sqrt_recipm1_alphas_cumprod, t, xt) * eps
+
+    def p_mean_variance(self, eps: torch.Tensor, v: torch.Tensor, xt: torch.Tensor, t: torch.Tensor) -> dict:
+        """The reverse step p(x_{t-1} | x_t) from the network outputs.
+
+        Parameters
+        ----------
+        eps : (B, ...) predicted noise; v : (B, ...) variance interpolation in about [-1, 1];
+        xt : (B, ...); t : (B,) steps of this process.
+
+        Returns
+        -------
+        dict with `mean`, `log_variance`, `pred_x0`, each (B, ...).
+        """
+        min_log = self._at(self.posterior_log_variance_clipped, t, xt)
+        max_log = self._at(np.log(self.betas), t, xt)
+        frac = (v + 1.0) / 2.0
+        log_variance = frac * max_log + (1.0 - frac) * min_log
+        pred_x0 = self.predict_x0(xt, t, eps)
+        mean, _ = self.q_posterior(pred_x0, xt, t)
+        return {"mean": mean, "log_variance": log_variance, "pred_x0": pred_x0}
+
+    def vb_terms(self, eps, v, x0, xt, t) -> torch.Tensor:
+        """The variational bound term L_t per sample, bits per dimension: (B,).
+
+        KL(q(x_{t-1}|x_t,x_0) || p(x_{t-1}|x_t)) for t > 0, the continuous Gaussian
+        negative log likelihood of x_0 under p(x_0|x_1) for t = 0.
+        """
+        true_mean, true_logvar = self.q_posterior(x0, xt, t)
+        out = self.p_mean_variance(eps, v, xt, t)
+        kl = mean_flat(normal_kl(true_mean, true_logvar, out["mean"], out["log_variance"])) / math.log(2.0)
+        nll = mean_flat(gaussian_nll(x0, out["mean"], out["log_variance"])) / math.log(2.0)
+        return torch.where(t == 0, nll, kl)
+
+    def training_losses(self, denoise, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor) -> dict:
+        """The hybrid loss L_simple + lambda L_vlb per sample, the mean stopped in the vlb term.
+
+        Parameters
+        ----------
+        denoise : callable (x_t (B, ...), timesteps (B,) int64) -> (eps, v), each (B, ...).
+        x0 : (B, ...) clean latents; t : (B,) steps; noise : (B, ...) standard normal.
+
+        Returns
+        -------
+        dict of (B,) tensors: `loss`, `mse`, `vb`.
+        """
+        xt = self.q_sample(x0, t, noise)
+        eps, v = denoise(xt, self.model_timesteps(t))
+        mse = mean_flat((noise - eps) ** 2)
+        # lambda * L_vlb = lambda * T * E_t[L_t]: the per-step term weighted by lambda * T
+        vb = self.vb_terms(eps.detach(), v, x0, xt, t) * (VLB_WEIGHT * self.num_timesteps)
+        return {"loss": mse + vb, "mse": mse, "vb": vb}
+
+
+def spaced_timesteps(num_timesteps: int, steps: int) -> np.ndarray:
+    """`steps` timesteps evenly spread over 0..num_timesteps-1, first and last included: (steps,) int64."""
+    if not 1 <= steps <= num_timesteps:
+        raise ValueError(f"steps must be in 1..{num_timesteps}, got {steps}")
+    if steps == 1:
+        return np.array([num_timesteps - 1], dtype=np.int64)
+    return np.unique(np.round(np.linspace(0, num_timesteps - 1, steps)).astype(np.int64))
+
+
+def respace(diffusion: GaussianDiffusion, steps: int) -> GaussianDiffusion:
+    """The process restricted to `steps` of the timesteps (improved DDPM respacing).
+
+    The new betas keep the cumulative alphas of the kept timesteps; `timestep_map` sends each new
+    step to its original timestep, so the same network drives the respaced process.
+    """
+    if steps == diffusion.num_timesteps:
+        return diffusion
+    keep = spaced_timesteps(diffusion.num_timesteps, steps)
+    ac = diffusion.alphas_cumprod[keep]
+    betas = 1.0 - ac / np.append(1.0, ac[:-1])
+    return GaussianDiffusion(betas, timestep_map=diffusion.timestep_map[keep])

@@ -1,0 +1,86 @@
+"""From a Sampler to measured grains: sample, mesh, measure. Used by `sandgen generate` and the workers."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from tqdm.auto import tqdm
+
+from sandgen.runtime.sampler import Sampler, load_sampler
+
+MAX_TRIES = 5  # redraws of a grain whose meshing fails
+
+
+@dataclass
+class Grain:
+    """One generated grain.
+
+    points : (n, 3) float32 sampled points, mm; vertices (v, 3) and faces (m, 3) its mesh, mm;
+    metrics : geometry.metrics.grain_metrics dict; outcome : meshing outcome (ball_pivoting, repaired);
+    sample_index : position in the job's draw order (0..n-1).
+    """
+
+    points: np.ndarray
+    vertices: np.ndarray
+    faces: np.ndarray
+    metrics: dict
+    outcome: str
+    sample_index: int
+
+
+def batch_seed(job_seed: int, batch_index: int) -> int:
+    """The seed of batch `batch_index` of a job seeded `job_seed`: a 32-bit integer, independent per batch."""
+    if job_seed < 0 or batch_index < 0:
+        raise ValueError("job_seed and batch_index must be >= 0")
+    return int(np.random.SeedSequence([int(job_seed), int(batch_index)]).generate_state(1)[0])
+
+
+def _redraw_seed(seed: int, index: int, attempt: int) -> int:
+    """The seed of the `attempt`-th redraw of grain `index` of a draw seeded `seed`."""
+    return int(np.random.SeedSequence([int(seed), int(index), int(attempt), 0x5EED]).generate_state(1)[0])
+
+
+def make_grains(
+    sampler: Sampler | None,
+    n: int,
+    seed: int,
+    steps: int | None = None,
+    sampler_name: str | None = None,
+    backend: str = "onnx",
+    model_dir=None,
+    batch_size: int = 128,
+    progress: bool = False,
+) -> list[Grain]:
+    """Sample n grains, mesh and measure each; a grain whose meshing fails is redrawn.
+
+    Parameters
+    ----------
+    sampler : a loaded Sampler, or None to load one for `model_dir` with `backend`.
+    n : grains; seed : the draw's seed (same seed, same grains); steps, sampler_name : sampling
+    settings (defaults from model.json); batch_size : grains per network call.
+
+    Returns
+    -------
+    n Grains in draw order. Raises RuntimeError if a grain still fails after MAX_TRIES redraws.
+    Call on the main thread of a process (PyMeshLab).
+    """
+    from sandgen.geometry.meshing import mesh_points
+    from sandgen.geometry.metrics import grain_metrics
+
+    if sampler is None:
+        sampler = load_sampler(model_dir, backend=backend)
+    points = sampler.sample(n, seed, steps=steps, sampler=sampler_name, batch_size=batch_size, progress=progress)
+    grains = []
+    for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
+        pts = points[i]
+        for attempt in range(MAX_TRIES + 1):
+            mesh = mesh_points(pts)
+            if mesh.outcome != "failed":
+                break
+            if attempt == MAX_TRIES:
+                raise RuntimeError(f"grain {i} of seed {seed}: meshing failed {MAX_TRIES + 1} times")
+            pts = sampler.sample(1, _redraw_seed(seed, i, attempt), steps=steps, sampler=sampler_name)[0]
+        metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
+        grains.append(Grain(pts, mesh.vertices, mesh.faces, metrics, mesh.outcome, i))
+    return grains
