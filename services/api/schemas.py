@@ -10,6 +10,8 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 from sandgen.config import MAX_GENERATE_N
 
 MAX_STEPS = 1000
+#: The samplers of sandgen.model.samplers.SAMPLERS (a test keeps the two equal).
+SamplerName = Literal["ancestral", "respaced", "ddim"]
 
 
 def _utc(value: datetime | None) -> datetime | None:
@@ -27,7 +29,7 @@ class GenerateRequest(BaseModel):
     n: int = Field(ge=1, le=MAX_GENERATE_N, description=f"Number of grains, 1 to {MAX_GENERATE_N}.")
     seed: int | None = Field(default=None, ge=0, le=2**31 - 1, description="Job seed (random when omitted).")
     steps: int | None = Field(default=None, ge=1, le=MAX_STEPS, description="Denoising steps (model default when omitted).")
-    sampler: str | None = Field(default=None, max_length=32, description="Sampler name (model default when omitted).")
+    sampler: SamplerName | None = Field(default=None, description="Sampler (model default when omitted).")
     backend: Literal["onnx", "torch"] | None = Field(default=None, description="Inference backend (default onnx).")
     model: str | None = Field(default=None, max_length=128, description="Model name (default: the served model).")
 

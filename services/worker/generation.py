@@ -22,11 +22,11 @@ WORKER_NAME = f"{socket.gethostname()}:{os.getpid()}"
 
 
 @lru_cache(maxsize=4)
-def _sampler(model_dir: str, backend: str):
+def _sampler(model_dir: str, backend: str, threads: int):
     """One loaded sampler per (model, backend) and process, kept between batches."""
     from sandgen.runtime import load_sampler
 
-    return load_sampler(Path(model_dir), backend=backend)
+    return load_sampler(Path(model_dir), backend=backend, threads=threads)
 
 
 def sample_batch(settings: Settings, params: dict, n: int, seed: int) -> list[jobs.GrainRecord]:
@@ -43,7 +43,7 @@ def sample_batch(settings: Settings, params: dict, n: int, seed: int) -> list[jo
     from sandgen.runtime import pipeline
 
     model_dir = settings.resolve_model(params.get("model"))
-    sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend)
+    sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads)
     grains = pipeline.make_grains(sampler, n, seed, steps=params.get("steps"), sampler_name=params.get("sampler"))
     return [jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains]
 
