@@ -8,13 +8,10 @@ from __future__ import annotations
 
 import os
 import time
-import uuid
 
 import numpy as np
 
 from sandgen.config import Settings
-
-ADMIN_URL = "postgresql://postgres@127.0.0.1:5432/postgres"
 
 
 def _synthetic_records(rng: np.random.Generator, n: int, templates: list) -> list:
@@ -67,26 +64,22 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
      "matched": mean grains matched per GET /stats query}
     """
     import httpx
-    import psycopg
     from sqlalchemy import func, select, text
     from tqdm import tqdm
 
     from sandgen.catalog import jobs
-    from sandgen.catalog.db import session_scope, upgrade
+    from sandgen.catalog.db import engine_for, session_scope, upgrade
     from sandgen.catalog.models import Grain
     from services.api.server import ApiServer
 
-    scratch = None
+    from sandgen.catalog.testing import postgres_available, scratch_postgres
+
+    database_url = database_url or os.environ.get("DATABASE_URL")
     if database_url is None:
-        database_url = os.environ.get("DATABASE_URL")
-    if database_url is None:
-        scratch = f"sandgen_bench_{uuid.uuid4().hex[:8]}"
-        try:
-            with psycopg.connect(ADMIN_URL, autocommit=True) as conn:
-                conn.execute(f'CREATE DATABASE "{scratch}"')
-        except psycopg.Error as exc:
-            raise RuntimeError(f"no PostgreSQL at {ADMIN_URL} ({exc}); pass --database-url") from None
-        database_url = f"postgresql+psycopg://postgres@127.0.0.1:5432/{scratch}"
+        if not postgres_available():
+            raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")
+        with scratch_postgres("sandgen_bench") as url:
+            return run_catalog_bench(n_grains, n_requests, url, seed)
     if not database_url.split("+")[0].startswith("postgres"):
         raise RuntimeError("the catalog bench runs on PostgreSQL; pass a postgresql:// URL")
     settings = Settings(database_url=database_url, celery_broker_url=None, sandgen_embedded_worker=False)
@@ -132,9 +125,4 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
             "grains_page_limit": 100,
         }
     finally:
-        from sandgen.catalog.db import engine_for
-
-        engine_for.cache_clear()
-        if scratch is not None:
-            with psycopg.connect(ADMIN_URL, autocommit=True) as conn:
-                conn.execute(f'DROP DATABASE IF EXISTS "{scratch}" WITH (FORCE)')
+        engine_for(settings.catalog_url).dispose()

@@ -39,8 +39,6 @@ def grain_out(row, request: Request) -> GrainOut:
 def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
              settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey) -> JobOut:
     """Queue a generation job of `n` grains (202); poll the returned job URL."""
-    from sandgen.runtime.pipeline import batch_seed
-
     if body.n > settings.sandgen_max_generate:
         raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
     try:
@@ -48,6 +46,8 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
     except ValueError as exc:
         raise unprocessable("model", str(exc), "body") from None
     card = json.loads((model_dir / "model.json").read_text())
+    from sandgen.runtime.pipeline import batch_seed  # after validation: it imports the runtime (torch)
+
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
     n_batches = len(jobs.batch_sizes(body.n, settings.sandgen_batch_size))

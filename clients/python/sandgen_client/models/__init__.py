@@ -3,6 +3,7 @@
 from .batch_counts import BatchCounts
 from .generate_request import GenerateRequest
 from .generate_request_backend_type_0 import GenerateRequestBackendType0
+from .generate_request_sampler_type_0 import GenerateRequestSamplerType0
 from .get_grain_mesh_format import GetGrainMeshFormat
 from .grain_out import GrainOut
 from .grain_page import GrainPage
@@ -13,6 +14,7 @@ from .job_out_params import JobOutParams
 from .job_out_status import JobOutStatus
 from .list_grains_format import ListGrainsFormat
 from .list_grains_order import ListGrainsOrder
+from .message import Message
 from .ready import Ready
 from .ready_checks import ReadyChecks
 from .ready_mode import ReadyMode
@@ -27,6 +29,7 @@ __all__ = (
     "BatchCounts",
     "GenerateRequest",
     "GenerateRequestBackendType0",
+    "GenerateRequestSamplerType0",
     "GetGrainMeshFormat",
     "GrainOut",
     "GrainPage",
@@ -37,6 +40,7 @@ __all__ = (
     "JobOutStatus",
     "ListGrainsFormat",
     "ListGrainsOrder",
+    "Message",
     "Ready",
     "ReadyChecks",
     "ReadyMode",

@@ -9,6 +9,7 @@ from attrs import field as _attrs_field
 from ..types import UNSET, Unset
 
 from ..models.generate_request_backend_type_0 import GenerateRequestBackendType0
+from ..models.generate_request_sampler_type_0 import GenerateRequestSamplerType0
 from ..types import UNSET, Unset
 from typing import cast
 
@@ -29,7 +30,7 @@ class GenerateRequest:
             n (int): Number of grains, 1 to 10000.
             backend (GenerateRequestBackendType0 | None | Unset): Inference backend (default onnx).
             model (None | str | Unset): Model name (default: the served model).
-            sampler (None | str | Unset): Sampler name (model default when omitted).
+            sampler (GenerateRequestSamplerType0 | None | Unset): Sampler (model default when omitted).
             seed (int | None | Unset): Job seed (random when omitted).
             steps (int | None | Unset): Denoising steps (model default when omitted).
      """
@@ -37,7 +38,7 @@ class GenerateRequest:
     n: int
     backend: GenerateRequestBackendType0 | None | Unset = UNSET
     model: None | str | Unset = UNSET
-    sampler: None | str | Unset = UNSET
+    sampler: GenerateRequestSamplerType0 | None | Unset = UNSET
     seed: int | None | Unset = UNSET
     steps: int | None | Unset = UNSET
 
@@ -65,6 +66,8 @@ class GenerateRequest:
         sampler: None | str | Unset
         if isinstance(self.sampler, Unset):
             sampler = UNSET
+        elif isinstance(self.sampler, GenerateRequestSamplerType0):
+            sampler = self.sampler.value
         else:
             sampler = self.sampler
 
@@ -136,12 +139,22 @@ class GenerateRequest:
         model = _parse_model(d.pop("model", UNSET))
 
 
-        def _parse_sampler(data: object) -> None | str | Unset:
+        def _parse_sampler(data: object) -> GenerateRequestSamplerType0 | None | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            return cast(None | str | Unset, data)
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                sampler_type_0 = GenerateRequestSamplerType0(data)
+
+
+
+                return sampler_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(GenerateRequestSamplerType0 | None | Unset, data)
 
         sampler = _parse_sampler(d.pop("sampler", UNSET))
 

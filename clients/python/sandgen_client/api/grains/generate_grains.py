@@ -10,6 +10,7 @@ from ... import errors
 
 from ...models.generate_request import GenerateRequest
 from ...models.job_out import JobOut
+from ...models.message import Message
 from typing import cast
 
 
@@ -40,7 +41,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | JobOut | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | JobOut | Message | None:
     if response.status_code == 202:
         response_202 = JobOut.from_dict(response.json())
 
@@ -48,9 +49,44 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_202
 
+    if response.status_code == 401:
+        response_401 = Message.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Message.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 413:
+        response_413 = Message.from_dict(response.json())
+
+
+
+        return response_413
+
     if response.status_code == 422:
         response_422 = cast(Any, None)
         return response_422
+
+    if response.status_code == 429:
+        response_429 = Message.from_dict(response.json())
+
+
+
+        return response_429
+
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
 
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
@@ -58,7 +94,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | JobOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | JobOut | Message]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -69,10 +105,10 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def sync_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     body: GenerateRequest,
 
-) -> Response[Any | JobOut]:
+) -> Response[Any | JobOut | Message]:
     """ Generate
 
      Queue a generation job of `n` grains (202); poll the returned job URL.
@@ -86,7 +122,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | JobOut]
+        Response[Any | JobOut | Message]
      """
 
 
@@ -103,10 +139,10 @@ def sync_detailed(
 
 def sync(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     body: GenerateRequest,
 
-) -> Any | JobOut | None:
+) -> Any | JobOut | Message | None:
     """ Generate
 
      Queue a generation job of `n` grains (202); poll the returned job URL.
@@ -120,7 +156,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | JobOut
+        Any | JobOut | Message
      """
 
 
@@ -132,10 +168,10 @@ body=body,
 
 async def asyncio_detailed(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     body: GenerateRequest,
 
-) -> Response[Any | JobOut]:
+) -> Response[Any | JobOut | Message]:
     """ Generate
 
      Queue a generation job of `n` grains (202); poll the returned job URL.
@@ -149,7 +185,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | JobOut]
+        Response[Any | JobOut | Message]
      """
 
 
@@ -166,10 +202,10 @@ async def asyncio_detailed(
 
 async def asyncio(
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
     body: GenerateRequest,
 
-) -> Any | JobOut | None:
+) -> Any | JobOut | Message | None:
     """ Generate
 
      Queue a generation job of `n` grains (202); poll the returned job URL.
@@ -183,7 +219,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | JobOut
+        Any | JobOut | Message
      """
 
 

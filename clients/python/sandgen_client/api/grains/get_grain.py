@@ -10,6 +10,7 @@ from ... import errors
 
 from ...models.grain_out import GrainOut
 from ...models.http_validation_error import HTTPValidationError
+from ...models.message import Message
 from typing import cast
 
 
@@ -34,7 +35,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | GrainOut | HTTPValidationError | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | GrainOut | HTTPValidationError | Message | None:
     if response.status_code == 200:
         response_200 = GrainOut.from_dict(response.json())
 
@@ -53,13 +54,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | GrainOut | HTTPValidationError]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | GrainOut | HTTPValidationError | Message]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -73,7 +81,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[Any | GrainOut | HTTPValidationError]:
+) -> Response[Any | GrainOut | HTTPValidationError | Message]:
     """ Get Grain
 
      One grain's measures and provenance.
@@ -86,7 +94,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | GrainOut | HTTPValidationError]
+        Response[Any | GrainOut | HTTPValidationError | Message]
      """
 
 
@@ -106,7 +114,7 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Any | GrainOut | HTTPValidationError | None:
+) -> Any | GrainOut | HTTPValidationError | Message | None:
     """ Get Grain
 
      One grain's measures and provenance.
@@ -119,7 +127,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | GrainOut | HTTPValidationError
+        Any | GrainOut | HTTPValidationError | Message
      """
 
 
@@ -134,7 +142,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[Any | GrainOut | HTTPValidationError]:
+) -> Response[Any | GrainOut | HTTPValidationError | Message]:
     """ Get Grain
 
      One grain's measures and provenance.
@@ -147,7 +155,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | GrainOut | HTTPValidationError]
+        Response[Any | GrainOut | HTTPValidationError | Message]
      """
 
 
@@ -167,7 +175,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Any | GrainOut | HTTPValidationError | None:
+) -> Any | GrainOut | HTTPValidationError | Message | None:
     """ Get Grain
 
      One grain's measures and provenance.
@@ -180,7 +188,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | GrainOut | HTTPValidationError
+        Any | GrainOut | HTTPValidationError | Message
      """
 
 

@@ -10,6 +10,7 @@ from ... import errors
 
 from ...models.get_grain_mesh_format import GetGrainMeshFormat
 from ...models.http_validation_error import HTTPValidationError
+from ...models.message import Message
 from ...types import File, FileTypes
 from ...types import UNSET, Unset
 from io import BytesIO
@@ -50,7 +51,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | File | HTTPValidationError | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | File | HTTPValidationError | Message | None:
     if response.status_code == 200:
         response_200 = File(
              payload = BytesIO(response.content)
@@ -71,13 +72,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | File | HTTPValidationError]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | File | HTTPValidationError | Message]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -92,7 +100,7 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     format_: GetGrainMeshFormat | Unset = GetGrainMeshFormat.STL,
 
-) -> Response[Any | File | HTTPValidationError]:
+) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
@@ -106,7 +114,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | HTTPValidationError]
+        Response[Any | File | HTTPValidationError | Message]
      """
 
 
@@ -128,7 +136,7 @@ def sync(
     client: AuthenticatedClient | Client,
     format_: GetGrainMeshFormat | Unset = GetGrainMeshFormat.STL,
 
-) -> Any | File | HTTPValidationError | None:
+) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
@@ -142,7 +150,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | HTTPValidationError
+        Any | File | HTTPValidationError | Message
      """
 
 
@@ -159,7 +167,7 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     format_: GetGrainMeshFormat | Unset = GetGrainMeshFormat.STL,
 
-) -> Response[Any | File | HTTPValidationError]:
+) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
@@ -173,7 +181,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | HTTPValidationError]
+        Response[Any | File | HTTPValidationError | Message]
      """
 
 
@@ -195,7 +203,7 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     format_: GetGrainMeshFormat | Unset = GetGrainMeshFormat.STL,
 
-) -> Any | File | HTTPValidationError | None:
+) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
@@ -209,7 +217,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | HTTPValidationError
+        Any | File | HTTPValidationError | Message
      """
 
 

@@ -9,6 +9,7 @@ from ...types import Response, UNSET
 from ... import errors
 
 from ...models.http_validation_error import HTTPValidationError
+from ...models.message import Message
 from ...models.stats_out import StatsOut
 from ...types import UNSET, Unset
 from typing import cast
@@ -128,7 +129,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | StatsOut | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> HTTPValidationError | Message | StatsOut | None:
     if response.status_code == 200:
         response_200 = StatsOut.from_dict(response.json())
 
@@ -143,13 +144,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | StatsOut]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[HTTPValidationError | Message | StatsOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -173,7 +181,7 @@ def sync_detailed(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> Response[HTTPValidationError | StatsOut]:
+) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
 
      The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
@@ -199,7 +207,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | StatsOut]
+        Response[HTTPValidationError | Message | StatsOut]
      """
 
 
@@ -239,7 +247,7 @@ def sync(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> HTTPValidationError | StatsOut | None:
+) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
 
      The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
@@ -265,7 +273,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | StatsOut
+        HTTPValidationError | Message | StatsOut
      """
 
 
@@ -300,7 +308,7 @@ async def asyncio_detailed(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> Response[HTTPValidationError | StatsOut]:
+) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
 
      The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
@@ -326,7 +334,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[HTTPValidationError | StatsOut]
+        Response[HTTPValidationError | Message | StatsOut]
      """
 
 
@@ -366,7 +374,7 @@ async def asyncio(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> HTTPValidationError | StatsOut | None:
+) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
 
      The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
@@ -392,7 +400,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        HTTPValidationError | StatsOut
+        HTTPValidationError | Message | StatsOut
      """
 
 

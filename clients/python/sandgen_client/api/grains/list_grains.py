@@ -12,6 +12,7 @@ from ...models.grain_page import GrainPage
 from ...models.http_validation_error import HTTPValidationError
 from ...models.list_grains_format import ListGrainsFormat
 from ...models.list_grains_order import ListGrainsOrder
+from ...models.message import Message
 from ...types import UNSET, Unset
 from typing import cast
 
@@ -155,7 +156,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> GrainPage | HTTPValidationError | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> GrainPage | HTTPValidationError | Message | None:
     if response.status_code == 200:
         response_200 = GrainPage.from_dict(response.json())
 
@@ -170,13 +171,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[GrainPage | HTTPValidationError]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[GrainPage | HTTPValidationError | Message]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -204,7 +212,7 @@ def sync_detailed(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> Response[GrainPage | HTTPValidationError]:
+) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
 
      Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
@@ -235,7 +243,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[GrainPage | HTTPValidationError]
+        Response[GrainPage | HTTPValidationError | Message]
      """
 
 
@@ -283,7 +291,7 @@ def sync(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> GrainPage | HTTPValidationError | None:
+) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
 
      Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
@@ -314,7 +322,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        GrainPage | HTTPValidationError
+        GrainPage | HTTPValidationError | Message
      """
 
 
@@ -357,7 +365,7 @@ async def asyncio_detailed(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> Response[GrainPage | HTTPValidationError]:
+) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
 
      Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
@@ -388,7 +396,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[GrainPage | HTTPValidationError]
+        Response[GrainPage | HTTPValidationError | Message]
      """
 
 
@@ -436,7 +444,7 @@ async def asyncio(
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
-) -> GrainPage | HTTPValidationError | None:
+) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
 
      Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
@@ -467,7 +475,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        GrainPage | HTTPValidationError
+        GrainPage | HTTPValidationError | Message
      """
 
 
