@@ -1,0 +1,92 @@
+import numpy as np
+import pytest
+import trimesh
+
+from sandgen.data.folder import read_grain_folder
+from sandgen.data.importer import import_folder, resample_star
+from sandgen.geometry.metrics import grain_metrics
+from sandgen.geometry.template import sphere_template
+
+
+@pytest.fixture
+def source(tmp_path):
+    src = tmp_path / "src"
+    (src / "nested").mkdir(parents=True)
+    ell = trimesh.creation.icosphere(subdivisions=4, radius=100.0)  # um
+    ell.vertices *= [1.0, 0.7, 0.5]
+    ell.apply_translation([500.0, -200.0, 50.0])
+    ell.export(src / "ellipsoid grain.stl")
+    trimesh.creation.box([100.0, 200.0, 300.0]).export(src / "nested" / "box.obj")
+    trimesh.creation.capsule(height=200.0, radius=50.0, count=[24, 24]).export(src / "capsule.ply")
+    (src / "empty.stl").write_bytes(b"")
+    (src / "junk.ply").write_bytes(np.random.default_rng(0).bytes(4000))
+    (src / "notes.obj").write_text("this is not a mesh\n")
+    box = trimesh.creation.box([1.0, 1.0, 1.0])
+    lines = [f"v {x} {y} {z}" for x, y, z in box.vertices]
+    lines[0] = "v nan 0 0"
+    (src / "nan.obj").write_text("\n".join(lines + [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in box.faces]) + "\n")
+    cup = trimesh.creation.icosphere(subdivisions=3, radius=100.0)
+    cup.update_faces(cup.face_normals[:, 2] < 0.5)  # a sphere with a large cap cut away
+    cup.remove_unreferenced_vertices()
+    cup.export(src / "open.stl")
+    (src / "README.txt").write_text("not a mesh file")
+    return src
+
+
+def test_import_good_and_broken_files(source, tmp_path):
+    report = import_folder(source, tmp_path / "out", unit="um")
+    assert sorted(report.imported) == ["box", "capsule", "ellipsoid_grain"]
+    reasons = {e["file"].split("/")[-1]: e["reason"] for e in report.errors}
+    assert set(reasons) == {"empty.stl", "junk.ply", "notes.obj", "nan.obj", "open.stl"}
+    assert reasons["empty.stl"] == "empty file"
+    assert "NaN" in reasons["nan.obj"]
+    assert "not closed" in reasons["open.stl"]
+    assert "no triangles" in reasons["notes.obj"] and "PLY" in reasons["junk.ply"]
+    assert report.ignored == 1
+
+    folder = read_grain_folder(tmp_path / "out")
+    assert folder.meta["kind"] == "imported" and folder.meta["count"] == 3
+    faces = sphere_template(600).faces
+    rows = {r["name"]: r for r in folder.manifest}
+    for name, (v, f) in zip(folder.names, folder.meshes):
+        assert v.shape == (600, 3)
+        np.testing.assert_array_equal(f, faces)
+        row = rows[name]
+        assert row["n_vertices"] == 600 and row["watertight"] is True and row["watertight_before"] is True
+    assert rows["ellipsoid_grain"]["n_vertices_before"] == 2562 and rows["box"]["n_vertices_before"] == 8
+    # Unit conversion (um -> mm) and the size before/after resampling of a convex grain.
+    ell = rows["ellipsoid_grain"]
+    assert ell["D_before"] == pytest.approx(0.2, rel=1e-3)
+    assert ell["D"] == pytest.approx(ell["D_before"], rel=0.01)
+    assert ell["volume"] == pytest.approx(ell["volume_before"], rel=0.03)
+    assert ell["C"] == pytest.approx(ell["C_before"], abs=0.02)
+    box = rows["box"]
+    assert box["volume_before"] == pytest.approx(0.1 * 0.2 * 0.3)
+    assert rows["capsule"]["source"] == "capsule.ply" and box["source"] == "nested/box.obj"
+
+
+def test_resampling_a_star_shaped_mesh_is_exact_at_its_vertices():
+    # The template sphere resampled onto itself: every ray from its volume centroid (within 1e-7 of
+    # the origin) hits at a vertex, so the grain comes back unchanged up to that offset.
+    t = sphere_template(600)
+    v = t.directions * 0.3
+    out = resample_star(v, np.asarray(t.faces))
+    np.testing.assert_allclose(np.linalg.norm(out, axis=1), 0.3, rtol=1e-5)
+    m0, m1 = grain_metrics(v, t.faces), grain_metrics(out, t.faces)
+    assert m1["volume"] == pytest.approx(m0["volume"], rel=1e-5)
+    assert m1["C"] == pytest.approx(m0["C"], abs=1e-5)
+
+
+def test_units_and_nothing_imported(source, tmp_path):
+    with pytest.raises(ValueError):
+        import_folder(source, tmp_path / "x", unit="voxel")
+    with pytest.raises(ValueError):
+        import_folder(source, tmp_path / "x", unit="inch")
+    report = import_folder(source / "nested" / "box.obj", tmp_path / "vox", unit="voxel", voxel_size=0.01)
+    row = read_grain_folder(tmp_path / "vox").manifest[0]
+    assert report.imported == ["box"] and row["volume_before"] == pytest.approx(1.0 * 2.0 * 3.0)
+    only_bad = tmp_path / "bad"
+    only_bad.mkdir()
+    (only_bad / "a.stl").write_bytes(b"")
+    report = import_folder(only_bad, tmp_path / "none")
+    assert report.imported == [] and len(report.errors) == 1 and not (tmp_path / "none").exists()
