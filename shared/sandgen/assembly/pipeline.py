@@ -1,0 +1,165 @@
+"""One assembly from a grain pool: pour (Blender, child process), strike off, check, measure, bundle."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from sandgen.assembly import metrics as am
+from sandgen.assembly.deposition import Container, DepositionError, PourParams, run_pour
+from sandgen.assembly.selection import PoolGrain, expected_count
+
+
+def _grain_metrics(g: PoolGrain) -> dict:
+    """D, C, F, E, volume of a pool grain: its stored metrics where complete, else measured."""
+    if all(k in g.metrics for k in ("D", "C", "F", "E", "volume")):
+        return {k: float(g.metrics[k]) for k in ("D", "C", "F", "E", "volume")}
+    from sandgen.geometry.metrics import grain_metrics
+
+    m = grain_metrics(g.vertices, g.faces)
+    return {k: float(m[k]) for k in ("D", "C", "F", "E", "volume")}
+
+
+def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarray, container: Container,
+            median_d: float, contact_tol_d: float) -> tuple[dict, list[tuple[int, int, float]]]:
+    """Checks and metrics of a settled assembly: grains in world coordinates (mm), their volume
+    centroids position (n, 3) mm.
+
+    Raises DepositionError when a grain is outside the container or neighbours interpenetrate by
+    more than MAX_INTERPENETRATION_D x median D.
+
+    Returns
+    -------
+    (metrics dict, contact edges (i, j, gap_mm) at the chosen tolerance).
+    """
+    wall_tol = container.radius_mm * (1 / np.cos(np.pi / 48) - 1) + 0.05 * median_d
+    bad = am.containment_violations(world, position, container.radius_mm, container.height_mm, wall_tol)
+    if bad:
+        raise DepositionError(f"{len(bad)} grains outside the container: " + "; ".join(bad[:3]))
+    slack = max(am.CONTACT_TOLERANCES_D) * median_d
+    pairs, gaps = am.pair_gaps(world, position, slack)
+    deepest = float(max(0.0, -gaps.min())) if len(gaps) else 0.0
+    if deepest > am.MAX_INTERPENETRATION_D * median_d:
+        raise DepositionError(f"interpenetration {deepest:.4g} mm between neighbours exceeds "
+                              f"{am.MAX_INTERPENETRATION_D:.0%} of the median D ({median_d:.4g} mm)")
+    # Porosity below the rough top (one median D under the rim) and in a central sub-volume away from
+    # the wall and floor by w.
+    top = container.height_mm - median_d
+    solid, region = am.solid_volume(world, faces, container.radius_mm, 0.0, top)
+    w = min(2.0 * median_d, container.radius_mm / 3.0)
+    c_solid, c_region = am.solid_volume(world, faces, container.radius_mm - w, w, top - w)
+    graph = am.contact_graph(len(world), pairs, gaps, contact_tol_d * median_d)
+    by_tol = {}
+    for t in am.CONTACT_TOLERANCES_D:
+        g = am.contact_graph(len(world), pairs, gaps, t * median_d)
+        by_tol[f"{t:g}"] = 2.0 * g.number_of_edges() / len(world)
+    out = {
+        "grains": len(world),
+        "porosity": 1.0 - solid / region,
+        "porosity_region": {"radius_mm": container.radius_mm, "z_mm": [0.0, top]},
+        "porosity_central": 1.0 - c_solid / c_region,
+        "porosity_central_region": {"radius_mm": container.radius_mm - w, "z_mm": [w, top - w]},
+        **am.graph_metrics(graph),
+        "contact_tolerance_mm": contact_tol_d * median_d,
+        "contact_tolerance_median_d": contact_tol_d,
+        "CN_by_tolerance_median_d": by_tol,
+        "max_interpenetration_mm": deepest,
+        "max_interpenetration_median_d": deepest / median_d,
+    }
+    edges = [(int(i), int(j), float(d)) for (i, j), d in zip(pairs, gaps) if d <= contact_tol_d * median_d]
+    return out, edges
+
+
+def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt: str, out_zip: str | Path,
+                   progress: Callable[[dict], None] | None = None, params: PourParams | None = None,
+                   contact_tol_d: float = am.DEFAULT_CONTACT_TOLERANCE_D, source: dict | None = None) -> dict:
+    """Pour a pool of grains into the container and write the bundle.
+
+    Parameters
+    ----------
+    grains : the pool, in the order the pour may use them (more than needed; the pour stops at the
+        fill height). container : the cylinder (mm). seed : seed of drop positions and orientations.
+    fmt : "stl" or "ply" for the bundle meshes. out_zip : bundle path (written only on success).
+    progress : called with {"stage": ..., ...} dicts (each wave of the pour, then the measuring).
+    params : pour settings (PourParams defaults). contact_tol_d : contact tolerance, fraction of median D.
+    source : description of where the grains came from (goes into the manifest).
+
+    Returns
+    -------
+    The metrics dict (as metrics.json). Raises DepositionError(reason) on a failed or exploded pour
+    or an assembly that fails its checks; no bundle is written then.
+    """
+    from sandgen.assembly.bundle import FORMATS, container_mesh, write_bundle
+    from sandgen.assembly.sections import all_sections
+    from sandgen.geometry.stats import summary
+
+    if fmt not in FORMATS:
+        raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
+    if not grains:
+        raise ValueError("no grains to pour")
+    params = params or PourParams()
+    params.seed = int(seed)
+    gm = [_grain_metrics(g) for g in grains]
+    local, faces = [], []
+    for g in grains:
+        v, f = np.asarray(g.vertices, dtype=np.float64), np.asarray(g.faces, dtype=np.int64)
+        local.append(v - am.centroid(v, f))
+        faces.append(f)
+    volumes = np.array([m["volume"] for m in gm])
+    median_d = float(np.median([m["D"] for m in gm]))
+    expected = expected_count(container.volume_mm3, float(volumes.mean()))
+
+    def wave(report: dict) -> None:
+        if progress:
+            progress({"stage": "pour", **report})
+
+    result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
+    used = result.used
+    world_all = am.world_vertices([local[i] for i in used], result.position, result.rotation)
+    keep = [k for k in range(len(used)) if result.position[k, 2] <= container.height_mm]  # strike off
+    if len(keep) < 2:
+        raise DepositionError("fewer than two grains settled in the container")
+    used_kept = used[keep]
+    world = [world_all[k] for k in keep]
+    kfaces = [faces[i] for i in used_kept]
+    if progress:
+        progress({"stage": "measure", "grains": len(world)})
+    med_used = float(np.median([gm[i]["D"] for i in used_kept]))
+    out, edges = measure(world, kfaces, result.position[keep], container, med_used, contact_tol_d)
+    D, C, F, E = (np.array([gm[i][k] for i in used_kept]) for k in ("D", "C", "F", "E"))
+    solid = float(sum(gm[i]["volume"] for i in used_kept))
+    out.update({
+        "grains_poured": int(len(used)),
+        "grains_struck_off": int(len(used) - len(used_kept)),
+        "expected_grains": int(expected),
+        "solid_volume_mm3": solid,
+        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
+        "grain_stats": summary(D, C, F, E),
+        "pour": result.report,
+        "seed": int(seed),
+    })
+    rows = []
+    for k, i in enumerate(used_kept):
+        q = result.rotation[keep[k]]
+        p = result.position[keep[k]]
+        rows.append({"id": k, "source_id": grains[i].id, **{x: gm[i][x] for x in ("D", "C", "F", "E", "volume")},
+                     "x": p[0], "y": p[1], "z": p[2], "qw": q[0], "qx": q[1], "qy": q[2], "qz": q[3]})
+    if progress:
+        progress({"stage": "bundle", "grains": len(world)})
+    images = all_sections(world, kfaces, container.radius_mm, container.height_mm)
+    thickness = max(2.0 * median_d, 0.05 * container.diameter_mm)
+    manifest = {
+        "kind": "sandgen assembly",
+        "source": source or {},
+        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm,
+                      "wall_thickness_mm": thickness},
+        "engine": "Blender rigid body (bpy), convex hull collision" if params.collision == "convex_hull"
+        else "Blender rigid body (bpy), mesh collision",
+        "positions": "grains.csv x, y, z: world position (mm) of each grain's volume centroid; qw..qz: "
+                     "rotation from the source mesh centred at its centroid",
+    }
+    write_bundle(out_zip, fmt, world, kfaces, container_mesh(container.radius_mm, container.height_mm, thickness),
+                 rows, out, edges, images, manifest)
+    return out
