@@ -1,0 +1,80 @@
+"""Request and response schemas of the assembly routes."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+
+class SizeRange(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    d_min: float | None = Field(default=None, gt=0, le=100, description="Smallest D, mm (inclusive).")
+    d_max: float | None = Field(default=None, gt=0, le=100, description="Largest D, mm (inclusive).")
+
+    @model_validator(mode="after")
+    def ordered(self):
+        if self.d_min is not None and self.d_max is not None and self.d_min > self.d_max:
+            raise ValueError("d_min must not exceed d_max")
+        return self
+
+
+Range01 = tuple[float, float]
+
+
+class ShapeRange(BaseModel):
+    """C, F, E ranges [lo, hi] within [0, 1]; an omitted one is open."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    C: Range01 | None = None
+    F: Range01 | None = None
+    E: Range01 | None = None
+
+    @model_validator(mode="after")
+    def ordered(self):
+        for name in ("C", "F", "E"):
+            r = getattr(self, name)
+            if r is not None and not (0.0 <= r[0] <= r[1] <= 1.0):
+                raise ValueError(f"{name} must be [lo, hi] with 0 <= lo <= hi <= 1")
+        return self
+
+
+class ContainerSpec(BaseModel):
+    """Closed-bottom cylinder, mm (the paper's defaults)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    diameter_mm: float = Field(default=1.4, gt=0.05, le=20.0)
+    height_mm: float = Field(default=2.5, gt=0.05, le=20.0)
+
+
+class AssemblyRequest(BaseModel):
+    """Pour grains of a targeted size and shape into a container and return the settled assembly."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    size: SizeRange | None = None
+    shape: ShapeRange | None = None
+    container: ContainerSpec = Field(default_factory=ContainerSpec)
+    source: Literal["catalog", "reference"] = "catalog"
+    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    format: Literal["stl", "ply"] = "stl"
+
+
+class AssemblyOut(BaseModel):
+    """An assembly: status (queued, waiting_for_grains, running, done, failed), progress 0..1, metrics."""
+
+    id: str
+    status: Literal["queued", "waiting_for_grains", "running", "done", "failed"]
+    progress: float
+    params: dict
+    metrics: dict | None = None
+    error: str | None = None
+    generation_job_id: str | None = None
+    created_at: datetime
+    updated_at: datetime
+    url: str
+    bundle_url: str | None = None

@@ -1,0 +1,225 @@
+"""An assembly job of the catalog: select grains (or ask for more), pour, record the result.
+
+`run_assembly(assembly_id, settings)` is what the Celery task `sandgen.deposit_assembly` and the
+embedded worker call. It is idempotent: a done or failed assembly is left as it is.
+
+Assembly.params (as stored by POST /assemblies):
+    {"size": {"d_min", "d_max"} | None, "shape": {"C": [lo, hi], "F": [...], "E": [...]} | None,
+     "container": {"diameter_mm", "height_mm"}, "source": "catalog" | "reference", "seed", "format"}
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+from pathlib import Path
+
+import numpy as np
+
+from sandgen.assembly.deposition import Container, DepositionError
+from sandgen.cliutil import to_json
+from sandgen.assembly.selection import Filters, PoolGrain, choose, expected_count, pool_size
+
+log = logging.getLogger(__name__)
+
+MAX_GENERATION_ROUNDS = 3  # generation jobs one assembly may ask for before it gives up
+MAX_ATTEMPTS = 3  # runs of one assembly (a worker killed mid-pour leaves it running)
+
+
+def filters_from_params(params: dict) -> Filters:
+    """Filters of a stored request (ValueError on an invalid range)."""
+    size = params.get("size") or {}
+    shape = params.get("shape") or {}
+
+    def rng(key):
+        r = shape.get(key)
+        return (float(r[0]), float(r[1])) if r is not None else None
+
+    return Filters(d_min=size.get("d_min"), d_max=size.get("d_max"), c=rng("C"), f=rng("F"), e=rng("E"))
+
+
+def container_from_params(params: dict) -> Container:
+    c = params.get("container") or {}
+    return Container(diameter_mm=float(c.get("diameter_mm", 1.4)), height_mm=float(c.get("height_mm", 2.5)))
+
+
+def grain_filter(filters: Filters):
+    """The catalog's GrainFilter for assembly filters."""
+    from sandgen.catalog.queries import GrainFilter
+
+    def lo_hi(r):
+        return (None, None) if r is None else r
+
+    (c0, c1), (f0, f1), (e0, e1) = lo_hi(filters.c), lo_hi(filters.f), lo_hi(filters.e)
+    return GrainFilter(d_min=filters.d_min, d_max=filters.d_max, c_min=c0, c_max=c1, f_min=f0, f_max=f1,
+                       e_min=e0, e_max=e1).validate()
+
+
+def catalog_candidates(session, filters: Filters) -> tuple[list[str], np.ndarray]:
+    """Ids (sorted) and volumes (mm^3) of the catalog grains matching the filters."""
+    from sqlalchemy import select
+
+    from sandgen.catalog.models import Grain
+    from sandgen.catalog.queries import where
+
+    rows = session.execute(where(select(Grain.id, Grain.volume), grain_filter(filters)).order_by(Grain.id)).all()
+    return [r[0] for r in rows], np.array([r[1] for r in rows], dtype=np.float64)
+
+
+def catalog_pool(session, ids: list[str]) -> list[PoolGrain]:
+    """Pool grains (meshes decoded) for catalog ids, in the given order."""
+    from sandgen.catalog.queries import get_grain
+    from sandgen.catalog.storage import decode_mesh
+
+    pool = []
+    for gid in ids:
+        g = get_grain(session, gid, with_mesh=True)
+        v, f = decode_mesh(g.mesh)
+        pool.append(PoolGrain(id=g.id, vertices=v, faces=f,
+                              metrics={"D": g.d, "C": g.c, "F": g.f, "E": g.e, "volume": g.volume}))
+    return pool
+
+
+def generation_size(deficit: int, match_fraction: float, limit: int) -> int:
+    """Grains to generate so that about `deficit` of them match (generated grains are filtered)."""
+    frac = min(1.0, max(match_fraction, 1e-3))
+    return int(min(limit, max(deficit, math.ceil(1.2 * deficit / frac))))
+
+
+def request_grains(session, settings, assembly, deficit: int, filters: Filters) -> tuple[str, int]:
+    """Create a generation job for the deficit with the catalog's job API (flushed, not committed,
+    not yet submitted). Returns (job id, grains asked for)."""
+    from sandgen.catalog import jobs, queries
+    from sandgen.catalog.models import Grain
+    from sandgen.runtime.pipeline import batch_seed
+
+    total = session.query(Grain).count()
+    matching = queries.count_grains(session, grain_filter(filters))
+    n = generation_size(deficit, matching / total if total else 0.05, settings.sandgen_max_generate)
+    model_dir = settings.resolve_model(None)
+    card = json.loads((model_dir / "model.json").read_text())
+    seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
+    params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
+              "for_assembly": assembly.id}
+    n_batches = len(jobs.batch_sizes(n, settings.sandgen_batch_size))
+    job = jobs.create_generation_job(session, n, params, str(card.get("version", model_dir.name)),
+                                     settings.sandgen_batch_size, [batch_seed(seed, i) for i in range(n_batches)])
+    return job.id, n
+
+
+def bundle_path(settings, assembly_id: str) -> Path:
+    return Path(settings.bundles_dir) / f"{assembly_id}.zip"
+
+
+def _prepare(s, settings, assembly_id: str) -> dict:
+    """First step of a run, in one transaction: validate, check the grains, mark running or waiting.
+
+    Returns {"status": ..., and for a pour: "params", "filters", "container", "ids"/"volumes"}.
+    """
+    from sandgen.catalog.models import Assembly, Job, utcnow
+
+    a = s.get(Assembly, assembly_id)
+    if a is None:
+        raise LookupError(f"no assembly {assembly_id}")
+    if a.status in ("done", "failed"):
+        return {"status": a.status}
+
+    def fail(reason: str) -> dict:
+        a.status, a.error, a.updated_at = "failed", reason[:4000], utcnow()
+        return {"status": "failed"}
+
+    params = dict(a.params or {})
+    if a.attempts >= MAX_ATTEMPTS:
+        return fail(f"gave up after {a.attempts} attempts (worker lost mid-pour?)")
+    try:
+        filters = filters_from_params(params)
+        container = container_from_params(params)
+    except (ValueError, TypeError) as exc:
+        return fail(f"invalid request: {exc}")
+    if a.status == "waiting_for_grains" and a.generation_job_id is not None:
+        job = s.get(Job, a.generation_job_id)
+        if job is not None and job.status == "failed":
+            return fail(f"generation job {job.id} failed: {job.error}")
+        if job is not None and job.status != "done":
+            return {"status": a.status}
+    out = {"params": params, "filters": filters, "container": container}
+    if params.get("source", "catalog") == "reference":
+        if not getattr(settings, "sandgen_reference_dir", None):
+            return fail("source 'reference' needs SANDGEN_REFERENCE_DIR on the server")
+    else:
+        ids, volumes = catalog_candidates(s, filters)
+        needed = pool_size(expected_count(container.volume_mm3, float(volumes.mean()))) if len(ids) else 1
+        if len(ids) < needed:
+            rounds = int(params.get("generation_rounds", 0))
+            if rounds >= MAX_GENERATION_ROUNDS:
+                return fail(f"only {len(ids)} catalog grains match the filters after {rounds} generation "
+                            f"rounds; about {needed} are needed")
+            job_id, n = request_grains(s, settings, a, needed - len(ids), filters)
+            a.generation_job_id = job_id
+            a.params = {**params, "generation_rounds": rounds + 1}
+            a.status, a.progress, a.updated_at = "waiting_for_grains", 0.0, utcnow()
+            log.info("assembly %s waits for %d grains (job %s)", assembly_id, n, job_id)
+            return {"status": "waiting_for_grains", "job_id": job_id}
+        out.update(ids=ids, volumes=volumes)
+    a.status, a.attempts, a.progress, a.error, a.updated_at = "running", a.attempts + 1, 0.0, None, utcnow()
+    return {**out, "status": "running"}
+
+
+def run_assembly(assembly_id: str, settings) -> str:
+    """Advance one assembly: pour it, or ask for the grains it lacks.
+
+    Returns
+    -------
+    The assembly's status afterwards (done, failed, waiting_for_grains; unchanged when it was
+    already finished or still waits). A failed pour is recorded as failed with its reason, not raised.
+    """
+    from sandgen.assembly.pipeline import build_assembly
+    from sandgen.assembly.selection import reference_pool
+    from sandgen.catalog.db import session_scope
+    from sandgen.catalog.models import Assembly, utcnow
+
+    with session_scope(settings) as s:
+        step = _prepare(s, settings, assembly_id)
+    if step["status"] == "waiting_for_grains" and "job_id" in step:
+        from services.worker.dispatch import dispatcher_for
+
+        dispatcher_for(settings).submit_generation(step["job_id"])
+    if step["status"] != "running":
+        return step["status"]
+    params, filters, container = step["params"], step["filters"], step["container"]
+    seed = int(params.get("seed", 0))
+    source = params.get("source", "catalog")
+
+    def record(status: str, error: str | None = None, metrics: dict | None = None, path: Path | None = None):
+        with session_scope(settings) as s:
+            a = s.get(Assembly, assembly_id)
+            a.status, a.error, a.metrics, a.updated_at = status, error, metrics, utcnow()
+            if status == "done":
+                a.progress, a.bundle_path = 1.0, str(path)
+        return status
+
+    try:
+        if source == "reference":
+            pool, _, _ = reference_pool(settings.sandgen_reference_dir, filters, container.volume_mm3, seed)
+        else:
+            order, _ = choose(len(step["ids"]), step["volumes"], container.volume_mm3, seed)
+            with session_scope(settings) as s:
+                pool = catalog_pool(s, [step["ids"][i] for i in order])
+    except (ValueError, OSError) as exc:
+        return record("failed", f"grain selection failed: {exc}")
+
+    def progress(event: dict) -> None:
+        if event.get("stage") == "pour" and "level_mm" in event:
+            with session_scope(settings) as s:
+                row = s.get(Assembly, assembly_id)
+                row.progress = float(min(0.9, 0.9 * event["level_mm"] / container.height_mm))
+                row.updated_at = utcnow()
+
+    out = bundle_path(settings, assembly_id)
+    try:
+        metrics = build_assembly(pool, container, seed, params.get("format", "stl"), out, progress=progress,
+                                 source={"source": source, "filters": filters.as_dict()})
+    except (DepositionError, ValueError) as exc:
+        return record("failed", str(exc))
+    return record("done", metrics=json.loads(to_json(metrics)), path=out)
