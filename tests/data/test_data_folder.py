@@ -23,7 +23,7 @@ def test_round_trip(tmp_path):
         np.testing.assert_array_equal(f, f0)
         m = grain_metrics(v0, f0)
         for k in ("D", "C", "F", "E", "volume", "area"):
-            assert row[k] == m[k]  # manifest holds the exact float64 metrics
+            assert row[k] == pytest.approx(m[k], rel=1e-12)  # float64 metrics, not float32 mesh
         assert row["watertight"] is True and row["n_vertices"] == 600
     assert [r["label"] for r in folder.manifest] == list("abcde")
     pts = load_points(tmp_path / "set")

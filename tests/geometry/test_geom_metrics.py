@@ -75,6 +75,22 @@ def test_batched_cfe_equals_single():
     assert [r["C"] for r in rows] == pytest.approx(list(C), abs=1e-12)
 
 
+def test_batch_metrics_mixed_connectivities_in_chunks(monkeypatch):
+    from sandgen.geometry import metrics as mod
+
+    monkeypatch.setattr(mod, "_BATCH", 3)
+    t = sphere_template(600)
+    rng = np.random.default_rng(1)
+    meshes = [(t.directions * np.exp(0.1 * rng.standard_normal((600, 1))), t.faces) for _ in range(7)]
+    meshes.insert(2, _box(1, 2, 3))
+    rows = batch_metrics(meshes)
+    for row, (v, f) in zip(rows, meshes):
+        ref = grain_metrics(v, f)
+        assert row.keys() == ref.keys()
+        for k in ref:
+            assert row[k] == pytest.approx(ref[k], rel=1e-12, abs=1e-15), k
+
+
 def test_watertight_detection():
     v, f = _box(1, 1, 1)
     assert is_watertight(f)

@@ -36,7 +36,7 @@ def synth(
     metrics = batch_metrics(meshes)
     names = [f"grain_{i:05d}" for i in range(n)]
     meta = {"kind": "synthetic", "generator": "sandgen.data.synth", "seed": seed, **params_meta()}
-    write_grain_folder(out, names, meshes, meta, metrics=metrics)
+    write_grain_folder(out, names, meshes, meta, metrics=metrics, progress=progress_enabled())
     result = {"out": str(out), **summary(*([m[k] for m in metrics] for k in "DCFE"))}
     emit(result, as_json, f"wrote {n} grains to {out}\nsize   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}")
 

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+from tqdm import tqdm
 
 from sandgen.geometry.io import read_mesh, write_mesh
 from sandgen.geometry.metrics import METRIC_KEYS, batch_metrics
@@ -52,6 +53,7 @@ def write_grain_folder(
     meta: dict,
     extra_columns: dict[str, Sequence] | None = None,
     metrics: Sequence[dict] | None = None,
+    progress: bool = False,
 ) -> Path:
     """Write a grain folder (creates DIR and DIR/grains; files of the same names are replaced).
 
@@ -63,6 +65,7 @@ def write_grain_folder(
     meta : dict with at least "kind" (one of KINDS); "unit" and "count" are set here.
     extra_columns : optional {column: values per grain} appended to the manifest.
     metrics : optional precomputed grain_metrics dicts (computed here when None).
+    progress : show a progress bar on stderr while writing the meshes.
 
     Returns
     -------
@@ -88,7 +91,7 @@ def write_grain_folder(
 
     out = Path(directory)
     (out / "grains").mkdir(parents=True, exist_ok=True)
-    for name, (v, f) in zip(names, meshes):
+    for name, (v, f) in tqdm(zip(names, meshes), total=len(names), desc="write", unit="grain", disable=not progress):
         write_mesh(out / "grains" / f"{name}.ply", v, f)
     columns = ["name", *METRIC_KEYS, *extra_columns]
     with open(out / "manifest.csv", "w", newline="") as fh:

@@ -34,6 +34,9 @@ from sandgen.geometry.sphere import min_sphere_diameter
 from sandgen.geometry.template import sphere_template
 
 
+CHUNK = 2048  # grains computed at once (memory bound, not a parameter of the result)
+
+
 @dataclass(frozen=True)
 class ShapeParams:
     """Parameters of the shape model (dimensionless).
@@ -125,11 +128,15 @@ def unit_shapes(rng: np.random.Generator, n: int, params: ShapeParams = ShapePar
     b_ratio = _beta_ppf(u_elong, params.elong_mean, params.elong_conc)
     c_ratio = b_ratio * _beta_ppf(u_flat, params.flat_mean, params.flat_conc)
     s = params.rough * np.exp(params.rough_spread * z_rough)
-    g = (coeff * np.sqrt(var)[None, :] * s[:, None]) @ basis  # (n, V)
-    body = np.einsum("vi,nij->nvj", u, rot)  # directions in each grain's body frame
     axes = np.column_stack([np.ones(n), b_ratio, c_ratio])
-    rho = 1.0 / np.sqrt(np.sum((body / axes[:, None, :]) ** 2, axis=-1))
-    return rho * np.exp(g)
+    radii = np.empty((n, n_vertices))
+    for lo in range(0, n, CHUNK):  # bounded memory for large n; the draws above fix the result
+        sl = slice(lo, lo + CHUNK)
+        g = (coeff[sl] * np.sqrt(var)[None, :] * s[sl, None]) @ basis  # (chunk, V)
+        body = np.einsum("vi,nij->nvj", u, rot[sl])  # directions in each grain's body frame
+        rho = 1.0 / np.sqrt(np.sum((body / axes[sl, None, :]) ** 2, axis=-1))
+        radii[sl] = rho * np.exp(g)
+    return radii
 
 
 def size_quantile(params: SizeParams = SizeParams()) -> PchipInterpolator:

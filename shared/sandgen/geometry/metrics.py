@@ -15,6 +15,19 @@ import numpy as np
 from sandgen.geometry.sphere import min_sphere_diameter
 
 METRIC_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices")
+_BATCH = 1024  # meshes measured together in batch_metrics
+
+
+def _corner_cross(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """First corner p0 and cross product (p1 - p0) x (p2 - p0) of each face, (..., m, 3) each."""
+    p0 = vertices[..., faces[:, 0], :]
+    b = vertices[..., faces[:, 1], :] - p0
+    c = vertices[..., faces[:, 2], :] - p0
+    x = np.empty_like(b)
+    x[..., 0] = b[..., 1] * c[..., 2] - b[..., 2] * c[..., 1]
+    x[..., 1] = b[..., 2] * c[..., 0] - b[..., 0] * c[..., 2]
+    x[..., 2] = b[..., 0] * c[..., 1] - b[..., 1] * c[..., 0]
+    return p0, x
 
 
 def face_normals_areas(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -29,8 +42,7 @@ def face_normals_areas(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndar
     -------
     normals : (..., m, 3) unit vectors (zero for degenerate faces), areas : (..., m).
     """
-    tri = vertices[..., faces, :]  # (..., m, 3, 3)
-    cross = np.cross(tri[..., 1, :] - tri[..., 0, :], tri[..., 2, :] - tri[..., 0, :])
+    _, cross = _corner_cross(vertices, faces)
     norm = np.linalg.norm(cross, axis=-1)
     normals = np.divide(cross, norm[..., None], out=np.zeros_like(cross), where=norm[..., None] > 0)
     return normals, 0.5 * norm
@@ -47,9 +59,13 @@ def orientation_tensor(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     -------
     (..., 3, 3) symmetric tensor with trace 1.
     """
-    normals, areas = face_normals_areas(vertices, faces)
-    t = np.einsum("...k,...ki,...kj->...ij", areas, normals, normals)
-    return t / areas.sum(axis=-1)[..., None, None]
+    # With x_k the face cross product (|x_k| = 2 A_k, n_k = x_k / |x_k|): A_k n_k n_k^T = w_k w_k^T / 2
+    # for w_k = x_k / sqrt(|x_k|), so the tensor is one matrix product.
+    _, x = _corner_cross(vertices, faces)
+    norm = np.linalg.norm(x, axis=-1)
+    w = x / np.sqrt(np.where(norm > 0, norm, 1.0))[..., None]
+    t = np.swapaxes(w, -1, -2) @ w
+    return t / norm.sum(axis=-1)[..., None, None]
 
 
 def cfe_from_tensor(tensor: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -78,9 +94,9 @@ def cfe(vertices: np.ndarray, faces: np.ndarray):
 
 def volume(vertices: np.ndarray, faces: np.ndarray):
     """Enclosed volume by the divergence theorem (positive for outward faces), unit^3; batched like cfe."""
-    tri = np.asarray(vertices, dtype=np.float64)[..., faces, :]
-    det = np.einsum("...i,...i->...", tri[..., 0, :], np.cross(tri[..., 1, :], tri[..., 2, :]))
-    return det.sum(axis=-1) / 6.0
+    # p0 . (p1 x p2) = p0 . ((p1 - p0) x (p2 - p0))
+    p0, x = _corner_cross(np.asarray(vertices, dtype=np.float64), np.asarray(faces))
+    return np.einsum("...i,...i->...", p0, x).sum(axis=-1) / 6.0
 
 
 def is_watertight(faces: np.ndarray, n_vertices: int | None = None) -> bool:
@@ -134,22 +150,43 @@ def grain_metrics(vertices: np.ndarray, faces: np.ndarray, watertight: bool | No
 
 
 def batch_metrics(meshes: Iterable[tuple[np.ndarray, np.ndarray]]) -> list[dict]:
-    """Metrics of many meshes; the watertight check runs once per distinct connectivity.
+    """Metrics of many meshes, equal to grain_metrics of each.
+
+    Meshes that share one connectivity (same faces and vertex count, as template grains do) are
+    measured together: C/F/E, volume and area vectorised over the group, the watertight check
+    once per group; only the minimum sphere runs per grain.
 
     Parameters
     ----------
-    meshes : iterable of (vertices (n, 3), faces (m, 3)).
+    meshes : iterable of (vertices (n, 3) mm, faces (m, 3)).
 
     Returns
     -------
-    list of dicts as grain_metrics.
+    list of dicts as grain_metrics, in input order.
     """
-    cache: dict[tuple, bool] = {}
-    out = []
-    for v, f in meshes:
-        f = np.asarray(f, dtype=np.int64)
-        key = (f.shape, len(v), hash(f.tobytes()))
-        if key not in cache:
-            cache[key] = is_watertight(f, len(v))
-        out.append(grain_metrics(v, f, watertight=cache[key]))
+    meshes = [(np.asarray(v, dtype=np.float64), np.asarray(f, dtype=np.int64)) for v, f in meshes]
+    groups: dict[tuple, list[int]] = {}
+    for i, (v, f) in enumerate(meshes):
+        groups.setdefault((len(v), f.shape, f.tobytes()), []).append(i)
+    out: list[dict | None] = [None] * len(meshes)
+    for members in groups.values():
+        faces = meshes[members[0]][1]
+        tight = is_watertight(faces, len(meshes[members[0]][0]))
+        for lo in range(0, len(members), _BATCH):  # bounded memory for large sets
+            idx = members[lo : lo + _BATCH]
+            verts = np.stack([meshes[i][0] for i in idx])
+            c, fl, e = cfe_from_tensor(orientation_tensor(verts, faces))
+            vol = volume(verts, faces)
+            area = face_normals_areas(verts, faces)[1].sum(axis=-1)
+            for j, i in enumerate(idx):
+                out[i] = {
+                    "D": min_sphere_diameter(verts[j]),
+                    "C": float(c[j]),
+                    "F": float(fl[j]),
+                    "E": float(e[j]),
+                    "volume": float(vol[j]),
+                    "area": float(area[j]),
+                    "watertight": bool(tight),
+                    "n_vertices": int(verts.shape[1]),
+                }
     return out

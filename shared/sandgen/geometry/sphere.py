@@ -15,20 +15,38 @@ _REL_TOL = 1e-12
 
 
 def _circumsphere(boundary: list[np.ndarray]) -> tuple[np.ndarray, float]:
-    """Smallest sphere with all ``boundary`` points (0 to 4) on its surface; returns (centre, r^2)."""
+    """Smallest sphere with all ``boundary`` points (0 to 4) on its surface; returns (centre, r^2).
+
+    Closed forms for 2, 3 and 4 points (circumcentre of the segment, triangle, tetrahedron);
+    least squares in the affine hull when the points are (nearly) degenerate.
+    """
     k = len(boundary)
     if k == 0:
         return np.zeros(3), -1.0
     p0 = boundary[0]
     if k == 1:
         return p0.copy(), 0.0
-    a = np.array([p - p0 for p in boundary[1:]])  # (k-1, 3)
-    gram = a @ a.T
-    rhs = 0.5 * np.einsum("ij,ij->i", a, a)
-    lam = np.linalg.lstsq(gram, rhs, rcond=None)[0]
-    centre = p0 + lam @ a
-    r2 = max(float(np.sum((p - centre) ** 2)) for p in boundary)
-    return centre, r2
+    if k == 2:
+        centre = 0.5 * (p0 + boundary[1])
+        d = boundary[1] - centre
+        return centre, float(d @ d)
+    a, b = boundary[1] - p0, boundary[2] - p0
+    axb = np.cross(a, b)
+    if k == 3:
+        den = 2.0 * float(axb @ axb)
+        if den > 1e-24 * float(a @ a) * float(b @ b):
+            off = np.cross(float(a @ a) * b - float(b @ b) * a, axb) / den
+            return p0 + off, float(off @ off)
+    else:
+        c = boundary[3] - p0
+        den = 2.0 * float(axb @ c)
+        if abs(den) > 1e-12 * np.sqrt(float(a @ a) * float(b @ b) * float(c @ c)):
+            off = (float(a @ a) * np.cross(b, c) + float(b @ b) * np.cross(c, a) + float(c @ c) * axb) / den
+            return p0 + off, float(off @ off)
+    m = np.array([p - p0 for p in boundary[1:]])  # degenerate: centre in the affine hull
+    lam = np.linalg.lstsq(m @ m.T, 0.5 * np.einsum("ij,ij->i", m, m), rcond=None)[0]
+    centre = p0 + lam @ m
+    return centre, max(float(np.sum((p - centre) ** 2)) for p in boundary)
 
 
 def _welzl_mtf(pts: list[np.ndarray], end: int, boundary: list[np.ndarray]) -> tuple[np.ndarray, float]:
@@ -39,7 +57,8 @@ def _welzl_mtf(pts: list[np.ndarray], end: int, boundary: list[np.ndarray]) -> t
     i = 0
     while i < end:
         p = pts[i]
-        if r2 < 0 or np.sum((p - centre) ** 2) > r2 * (1 + _REL_TOL) + 1e-300:
+        d = p - centre
+        if r2 < 0 or float(d @ d) > r2 * (1 + _REL_TOL) + 1e-300:
             centre, r2 = _welzl_mtf(pts, i, boundary + [p])
             pts.insert(0, pts.pop(i))
         i += 1
