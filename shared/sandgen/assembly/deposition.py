@@ -51,7 +51,7 @@ class PourParams:
     seed: int = 0
     collision: str = "convex_hull"  # or "mesh"
     drop_mm: tuple[float, float] = (7.0, 14.0)  # heights of the grain centres at release
-    wall_collar: float = 0.3  # the simulated wall is this fraction taller than the container
+    wall_collar: float = 0.3  # the simulated wall is at least this fraction taller than the container
     hull_vertices: int = 96  # vertices of the simplified convex hull Bullet collides
     margin_fraction: float = 0.5  # collision margin, fraction of the simplified hull's largest deviation
     fps: int = 24
@@ -126,17 +126,22 @@ def scene_params(container: Container, median_d: float, expected: int, p: PourPa
     params = {k: v for k, v in dataclasses.asdict(p).items() if k not in ("extra", "timeout_s", 
                                                                           "wall_collar", "hull_vertices",
                                                                           "margin_fraction")}
+    # The simulated wall reaches up to just below the drop zone, so grains bouncing off the pile stay
+    # inside; the drop zone moves up for containers taller than it.
+    wall = container.height_mm * (1.0 + p.wall_collar)
+    lift = max(0.0, wall / 0.9 - p.drop_mm[0])
+    drop = [p.drop_mm[0] + lift, p.drop_mm[1] + lift]
     params.update(
         scale=1.0 / median_d,  # scene units per mm: the median grain is one unit across
         median_d_mm=median_d,
         inner_radius_mm=container.radius_mm,
-        wall_height_mm=container.height_mm * (1.0 + p.wall_collar),
+        wall_height_mm=0.9 * drop[0],
         wall_thickness_mm=max(2.0 * median_d, 0.05 * container.diameter_mm),
         wall_segments=48,
         fill_height_mm=container.height_mm,
         expected_count=int(expected),
         min_wave=max(3, int(math.ceil(0.25 * math.pi * container.radius_mm ** 2 / median_d ** 2))),
-        drop_mm=list(p.drop_mm),
+        drop_mm=drop,
     )
     params.update(p.extra)
     return params

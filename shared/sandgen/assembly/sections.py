@@ -48,7 +48,8 @@ def section_png(world: list[np.ndarray], faces: list[np.ndarray], axis: str, off
     import matplotlib.pyplot as plt
     from matplotlib.patches import Circle, Polygon as Patch, Rectangle
 
-    fig, ax = plt.subplots(figsize=(5, 5) if axis == "z" else (4, 6), dpi=120)
+    aspect = 1.0 if axis == "z" else min(3.0, max(0.4, 1.2 * height_mm / (2.1 * radius_mm)))
+    fig, ax = plt.subplots(figsize=(5, 1.0 + 4 * aspect), dpi=120)
     for p in section_polygons(world, faces, axis, offset):
         ax.add_patch(Patch(np.asarray(p.exterior.coords), closed=True, facecolor="#c8a165", edgecolor="#5a4326",
                            linewidth=0.3))

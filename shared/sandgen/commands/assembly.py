@@ -1,7 +1,204 @@
-"""`sandgen` commands of the assembly area."""
+"""`sandgen` commands of the assembly area: assemble, bench assembly."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Optional, Tuple
 
 import typer
+
+from sandgen.cliutil import emit, fail, progress_enabled
+
+RANGE_A = (0.1225, 0.14)
+
+
+def _range(value: Optional[Tuple[float, float]]) -> Optional[Tuple[float, float]]:
+    return None if value is None or value == (None, None) else (float(value[0]), float(value[1]))
+
+
+def _wave_bar(total_mm: float, label: str):
+    """A tqdm bar on stderr over the fill height, and the progress callback that drives it."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=round(total_mm, 3), unit="mm", desc=label, disable=not progress_enabled(), leave=False)
+
+    def update(event: dict) -> None:
+        if event.get("stage") == "pour":
+            bar.n = round(min(event["level_mm"], total_mm), 3)
+            bar.set_postfix(wave=event["wave"], grains=event.get("added"))
+            bar.refresh()
+        else:
+            bar.set_description(f"{label}: {event['stage']}")
+
+    return bar, update
+
+
+def _catalog_pool(filters, container, seed):
+    """Pool from the catalog of the current settings; fails when too few grains match."""
+    from sandgen.assembly.job import catalog_candidates, catalog_pool
+    from sandgen.assembly.selection import choose, expected_count
+    from sandgen.catalog.db import session_scope
+    from sandgen.config import Settings
+
+    settings = Settings()
+    with session_scope(settings) as s:
+        ids, volumes = catalog_candidates(s, filters)
+        if len(ids) == 0:
+            fail(f"no catalog grain matches the filters {filters.as_dict()} (generate grains first: sandgen generate)")
+        expected = expected_count(container.volume_mm3, float(volumes.mean()))
+        if len(ids) < expected:
+            fail(f"only {len(ids)} catalog grains match the filters; about {expected} are needed "
+                 f"(generate more, or POST /assemblies, which generates the deficit)")
+        order, _ = choose(len(ids), volumes, container.volume_mm3, seed)
+        return catalog_pool(s, [ids[i] for i in order]), len(ids)
+
+
+def assemble(
+    d_min: Optional[float] = typer.Option(None, "--d-min", help="Smallest grain size D, mm."),
+    d_max: Optional[float] = typer.Option(None, "--d-max", help="Largest grain size D, mm."),
+    c: Optional[Tuple[float, float]] = typer.Option(None, "--c", help="Compactness range LO HI."),
+    f: Optional[Tuple[float, float]] = typer.Option(None, "--f", help="Flatness range LO HI."),
+    e: Optional[Tuple[float, float]] = typer.Option(None, "--e", help="Elongation range LO HI."),
+    source: str = typer.Option("catalog", "--source", help="catalog | reference"),
+    reference: Optional[Path] = typer.Option(None, "--reference", help="Grain folder (with --source reference)."),
+    diameter: float = typer.Option(1.4, "--diameter", help="Container inner diameter, mm."),
+    height: float = typer.Option(2.5, "--height", help="Container height (fill height), mm."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the selection, drop positions and orientations."),
+    fmt: str = typer.Option("stl", "--format", help="Mesh format of the bundle: stl | ply."),
+    collision: str = typer.Option("convex_hull", "--collision", help="Collision shape: convex_hull | mesh."),
+    out: Path = typer.Option(..., "--out", help="Bundle zip to write."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Pour grains of a targeted size and shape into a cylinder (Blender) and write the bundle zip."""
+    from sandgen.assembly.deposition import Container, DepositionError, PourParams
+    from sandgen.assembly.pipeline import build_assembly
+    from sandgen.assembly.selection import Filters, reference_pool
+
+    if source not in ("catalog", "reference"):
+        fail("--source must be catalog or reference")
+    if fmt not in ("stl", "ply"):
+        fail("--format must be stl or ply")
+    if collision not in ("convex_hull", "mesh"):
+        fail("--collision must be convex_hull or mesh")
+    try:
+        filters = Filters(d_min=d_min, d_max=d_max, c=_range(c), f=_range(f), e=_range(e))
+        container = Container(diameter_mm=diameter, height_mm=height)
+    except ValueError as exc:
+        fail(str(exc))
+    t0 = time.time()
+    if source == "reference":
+        if reference is None:
+            fail("--source reference needs --reference DIR (a grain folder, e.g. from sandgen synth)")
+        try:
+            pool, _, matching = reference_pool(reference, filters, container.volume_mm3, seed)
+        except (ValueError, OSError) as exc:
+            fail(str(exc))
+        where = {"source": "reference", "reference": str(reference)}
+    else:
+        pool, matching = _catalog_pool(filters, container, seed)
+        where = {"source": "catalog"}
+    bar, update = _wave_bar(height, "pour")
+    try:
+        metrics = build_assembly(pool, container, seed, fmt, out, progress=update,
+                                 params=PourParams(collision=collision),
+                                 source={**where, "filters": filters.as_dict(), "matching_grains": matching})
+    except (DepositionError, ValueError) as exc:
+        bar.close()
+        fail(f"assembly failed: {exc}")
+    bar.close()
+    result = {"out": str(out), "seconds": round(time.time() - t0, 2), **metrics}
+    emit(result, as_json,
+         f"wrote {out}: {metrics['grains']} grains, porosity {metrics['porosity']:.3f} "
+         f"(central {metrics['porosity_central']:.3f}), CN {metrics['CN']:.2f}, "
+         f"transitivity {metrics['transitivity']:.3f}, local efficiency {metrics['local_efficiency']:.3f}")
+
+
+def bench_assembly(
+    reference: Optional[Path] = typer.Option(None, "--reference",
+                                             help="Grain folder to draw from (default: synthesise one)."),
+    synth_n: int = typer.Option(50000, "--synth-n", help="Grains to synthesise when no --reference is given."),
+    small: int = typer.Option(250, "--small", help="Grains of the first pour (random reference grains)."),
+    large: int = typer.Option(1600, "--large", help="Grains of the range-A pour (D in [0.1225, 0.14] mm)."),
+    skip_large: bool = typer.Option(False, "--skip-large", help="Only the small pour."),
+    seed: int = typer.Option(0, "--seed"),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Wall time and grains per second of a ~250-grain pour and of a range-A pour (~1,600 grains).
+
+    Both pours use a 1.4 mm cylinder whose height is chosen so that the expected grain count (container
+    volume x 0.6 / mean grain volume of the selection) is the asked count; the report gives it.
+    """
+    import math
+    import os
+    import tempfile
+
+    import numpy as np
+
+    from sandgen.assembly.deposition import Container, DepositionError
+    from sandgen.assembly.pipeline import build_assembly
+    from sandgen.assembly.selection import SOLID_FRACTION_ESTIMATE, Filters, reference_pool
+    from sandgen.data.folder import read_manifest
+
+    tmp = None
+    report: dict = {"cpu_count": os.cpu_count()}
+    if reference is None:
+        from sandgen.data.folder import write_grain_folder
+        from sandgen.data.synth import params_meta, synth_grains
+        from sandgen.geometry.metrics import batch_metrics
+
+        tmp = tempfile.TemporaryDirectory(prefix="sandgen-bench-")
+        reference = Path(tmp.name) / "reference"
+        t = time.time()
+        verts, faces = synth_grains(synth_n, seed)
+        meshes = [(v, faces) for v in verts]
+        write_grain_folder(reference, [f"grain_{i:05d}" for i in range(synth_n)], meshes,
+                           {"kind": "synthetic", "seed": seed, **params_meta()}, metrics=batch_metrics(meshes))
+        report["synth_seconds"] = round(time.time() - t, 2)
+    _, rows = read_manifest(reference)
+    D = np.array([r["D"] for r in rows])
+    vol = np.array([r["volume"] for r in rows])
+    cases = [("small", small, Filters())]
+    if not skip_large:
+        cases.append(("range_A", large, Filters(d_min=RANGE_A[0], d_max=RANGE_A[1])))
+    for name, count, flt in cases:
+        mask = flt.mask(D, D * 0, D * 0, D * 0)
+        if not mask.any():
+            fail(f"no grain of {reference} matches {name}")
+        radius = 0.7
+        height = count * float(vol[mask].mean()) / (SOLID_FRACTION_ESTIMATE * math.pi * radius ** 2)
+        container = Container(diameter_mm=2 * radius, height_mm=round(height, 4))
+        try:
+            pool, expected, matching = reference_pool(reference, flt, container.volume_mm3, seed)
+        except ValueError as exc:
+            fail(f"{name}: {exc}")
+        bar, update = _wave_bar(container.height_mm, name)
+        t = time.time()
+        with tempfile.TemporaryDirectory(prefix="sandgen-bench-out-") as out:
+            try:
+                m = build_assembly(pool, container, seed, "stl", Path(out) / "bundle.zip", progress=update)
+            except DepositionError as exc:
+                bar.close()
+                report[name] = {"error": str(exc), "seconds": round(time.time() - t, 2)}
+                continue
+        bar.close()
+        wall = time.time() - t
+        report[name] = {
+            "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
+            "expected_grains": expected, "grains_poured": m["grains_poured"], "grains": m["grains"],
+            "waves": len(m["pour"]["waves"]), "frames": m["pour"]["frames"],
+            "pour_seconds": m["pour"]["seconds"], "wall_seconds": round(wall, 2),
+            "grains_per_second": round(m["grains_poured"] / wall, 3),
+            "porosity": m["porosity"], "CN": m["CN"],
+        }
+    if tmp is not None:
+        tmp.cleanup()
+    lines = [f"{k}: {v['grains_poured']} grains in {v['wall_seconds']} s ({v['grains_per_second']} grains/s)"
+             if "wall_seconds" in v else f"{k}: {v}" for k, v in report.items() if isinstance(v, dict)]
+    emit(report, as_json, "\n".join(lines))
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
+    app.command("assemble")(assemble)
+    bench.command("assembly")(bench_assembly)
