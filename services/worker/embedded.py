@@ -118,13 +118,22 @@ class EmbeddedWorker:
         self._proc = self._ctx.Process(target=child_main, name="sandgen-embedded-worker",
                                        args=(self.settings.model_dump(), self._wake, self._stop), daemon=True)
         self._proc.start()
+        self._started = time.monotonic()
 
     def _watch(self) -> None:
-        while not self._stopping.wait(1.0):
+        delay = 1.0  # doubles for each restart of a child that died within a minute, up to 60 s
+        while not self._stopping.wait(delay):
             if self._proc is not None and not self._proc.is_alive():
-                log.warning("embedded worker exited with %s; restarting", self._proc.exitcode)
+                lived = time.monotonic() - self._started
+                delay = 1.0 if lived > 60 else min(2 * delay, 60.0)
+                log.warning("embedded worker exited with %s after %.0f s; restarting in %.0f s",
+                            self._proc.exitcode, lived, delay)
+                if self._stopping.wait(delay):
+                    return
                 self.restarts += 1
                 self._spawn()
+            else:
+                delay = 1.0
 
     def start(self) -> "EmbeddedWorker":
         self._spawn()

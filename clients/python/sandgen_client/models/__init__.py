@@ -1,6 +1,14 @@
 """ Contains all the data models used in inputs/outputs """
 
+from .assembly_out import AssemblyOut
+from .assembly_out_metrics_type_0 import AssemblyOutMetricsType0
+from .assembly_out_params import AssemblyOutParams
+from .assembly_out_status import AssemblyOutStatus
+from .assembly_request import AssemblyRequest
+from .assembly_request_format import AssemblyRequestFormat
+from .assembly_request_source import AssemblyRequestSource
 from .batch_counts import BatchCounts
+from .container_spec import ContainerSpec
 from .generate_request import GenerateRequest
 from .generate_request_backend_type_0 import GenerateRequestBackendType0
 from .generate_request_sampler_type_0 import GenerateRequestSamplerType0
@@ -19,14 +27,24 @@ from .ready import Ready
 from .ready_checks import ReadyChecks
 from .ready_mode import ReadyMode
 from .ready_status import ReadyStatus
+from .shape_range import ShapeRange
 from .shape_stats import ShapeStats
+from .size_range import SizeRange
 from .size_stats import SizeStats
 from .stats_out import StatsOut
 from .validation_error import ValidationError
 from .validation_error_context import ValidationErrorContext
 
 __all__ = (
+    "AssemblyOut",
+    "AssemblyOutMetricsType0",
+    "AssemblyOutParams",
+    "AssemblyOutStatus",
+    "AssemblyRequest",
+    "AssemblyRequestFormat",
+    "AssemblyRequestSource",
     "BatchCounts",
+    "ContainerSpec",
     "GenerateRequest",
     "GenerateRequestBackendType0",
     "GenerateRequestSamplerType0",
@@ -45,7 +63,9 @@ __all__ = (
     "ReadyChecks",
     "ReadyMode",
     "ReadyStatus",
+    "ShapeRange",
     "ShapeStats",
+    "SizeRange",
     "SizeStats",
     "StatsOut",
     "ValidationError",

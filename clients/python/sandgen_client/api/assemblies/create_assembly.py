@@ -1,0 +1,234 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.assembly_out import AssemblyOut
+from ...models.assembly_request import AssemblyRequest
+from ...models.message import Message
+from typing import cast
+
+
+
+def _get_kwargs(
+    *,
+    body: AssemblyRequest,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/assemblies",
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | AssemblyOut | Message | None:
+    if response.status_code == 202:
+        response_202 = AssemblyOut.from_dict(response.json())
+
+
+
+        return response_202
+
+    if response.status_code == 401:
+        response_401 = Message.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Message.from_dict(response.json())
+
+
+
+        return response_403
+
+    if response.status_code == 413:
+        response_413 = Message.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = cast(Any, None)
+        return response_422
+
+    if response.status_code == 429:
+        response_429 = Message.from_dict(response.json())
+
+
+
+        return response_429
+
+    if response.status_code == 503:
+        response_503 = Message.from_dict(response.json())
+
+
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | AssemblyOut | Message]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: AssemblyRequest,
+
+) -> Response[Any | AssemblyOut | Message]:
+    """ Create Assembly
+
+     Queue an assembly (202): grains matching the size and shape ranges are poured into the
+    container; grains the catalog lacks are generated first. Poll the returned URL.
+
+    Args:
+        body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
+            return the settled assembly.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | AssemblyOut | Message]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    body: AssemblyRequest,
+
+) -> Any | AssemblyOut | Message | None:
+    """ Create Assembly
+
+     Queue an assembly (202): grains matching the size and shape ranges are poured into the
+    container; grains the catalog lacks are generated first. Poll the returned URL.
+
+    Args:
+        body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
+            return the settled assembly.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | AssemblyOut | Message
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    body: AssemblyRequest,
+
+) -> Response[Any | AssemblyOut | Message]:
+    """ Create Assembly
+
+     Queue an assembly (202): grains matching the size and shape ranges are poured into the
+    container; grains the catalog lacks are generated first. Poll the returned URL.
+
+    Args:
+        body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
+            return the settled assembly.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Any | AssemblyOut | Message]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    body: AssemblyRequest,
+
+) -> Any | AssemblyOut | Message | None:
+    """ Create Assembly
+
+     Queue an assembly (202): grains matching the size and shape ranges are poured into the
+    container; grains the catalog lacks are generated first. Poll the returned URL.
+
+    Args:
+        body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
+            return the settled assembly.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Any | AssemblyOut | Message
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+
+    )).parsed
