@@ -29,6 +29,14 @@ def source(tmp_path):
     cup.update_faces(cup.face_normals[:, 2] < 0.5)  # a sphere with a large cap cut away
     cup.remove_unreferenced_vertices()
     cup.export(src / "open.stl")
+    fin = trimesh.creation.box([1.0, 1.0, 1.0])  # a closed box with a fin: an edge of three faces
+    fv = np.vstack([fin.vertices, [[2.0, 2.0, 0.5]]])
+    e = fin.edges_unique[0]
+    (src / "fin.obj").write_text("\n".join([f"v {x} {y} {z}" for x, y, z in fv]
+                                          + [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in fin.faces]
+                                          + [f"f {e[0] + 1} {e[1] + 1} {len(fv)}"]) + "\n")
+    ring = trimesh.creation.torus(major_radius=100.0, minor_radius=30.0)  # closed, not star-shaped
+    ring.export(src / "ring.ply")
     (src / "README.txt").write_text("not a mesh file")
     return src
 
@@ -37,10 +45,12 @@ def test_import_good_and_broken_files(source, tmp_path):
     report = import_folder(source, tmp_path / "out", unit="um")
     assert sorted(report.imported) == ["box", "capsule", "ellipsoid_grain"]
     reasons = {e["file"].split("/")[-1]: e["reason"] for e in report.errors}
-    assert set(reasons) == {"empty.stl", "junk.ply", "notes.obj", "nan.obj", "open.stl"}
+    assert set(reasons) == {"empty.stl", "junk.ply", "notes.obj", "nan.obj", "open.stl", "fin.obj", "ring.ply"}
+    assert "edges shared by more than two faces" in reasons["fin.obj"]
+    assert "rays from the centroid missed" in reasons["ring.ply"]
     assert reasons["empty.stl"] == "empty file"
     assert "NaN" in reasons["nan.obj"]
-    assert "not closed" in reasons["open.stl"]
+    assert "not a closed manifold" in reasons["open.stl"]
     assert "no triangles" in reasons["notes.obj"] and "PLY" in reasons["junk.ply"]
     assert report.ignored == 1
 
@@ -90,3 +100,19 @@ def test_units_and_nothing_imported(source, tmp_path):
     (only_bad / "a.stl").write_bytes(b"")
     report = import_folder(only_bad, tmp_path / "none")
     assert report.imported == [] and len(report.errors) == 1 and not (tmp_path / "none").exists()
+
+
+@pytest.mark.parametrize("make", [lambda: trimesh.creation.icosphere(subdivisions=3),
+                                  lambda: trimesh.creation.box([1.0, 2.0, 3.0]),
+                                  lambda: trimesh.creation.torus(major_radius=1.0, minor_radius=0.4)])
+def test_outermost_hits_match_trimesh_ray_casting(make):
+    from sandgen.data.importer import outermost_hits
+
+    mesh = make()
+    v = np.asarray(mesh.vertices) - [0.05, 0.02, 0.01]
+    u = sphere_template(600).directions
+    ref_mesh = trimesh.Trimesh(v, mesh.faces, process=False)
+    loc, ray, _ = ref_mesh.ray.intersects_location(np.zeros((600, 3)), u, multiple_hits=True)
+    ref = np.zeros(600)
+    np.maximum.at(ref, ray, np.einsum("ij,ij->i", loc, u[ray]))
+    np.testing.assert_allclose(outermost_hits(v, np.asarray(mesh.faces), u), ref, atol=1e-12)

@@ -61,8 +61,11 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
         trimesh.repair.fix_winding(mesh)
         trimesh.repair.fill_holes(mesh)
     if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
-        edges = trimesh.grouping.group_rows(mesh.edges_sorted, require_count=1)
-        raise MeshImportError(f"mesh is not closed ({len(edges)} open edges) and could not be repaired")
+        per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
+        raise MeshImportError(
+            f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
+            f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
+        )
     if mesh.volume < 0:
         mesh.invert()
     if not mesh.volume > 0:
@@ -77,6 +80,56 @@ def volume_centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return (vol[:, None] * tri.sum(axis=1) / 4.0).sum(axis=0) / vol.sum()
 
 
+def outermost_hits(vertices: np.ndarray, faces: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """Distance of the farthest intersection of rays from the origin with a triangle mesh.
+
+    Candidate (triangle, ray) pairs come from a k-d tree of the ray directions: a ray can hit a
+    triangle only if its direction lies in the spherical cap around the triangle's mean direction
+    that holds the triangle's corner directions. Pairs are then tested exactly (Moller-Trumbore),
+    vectorised.
+
+    Parameters
+    ----------
+    vertices : (V, 3) float (origin = ray source); faces : (M, 3) int; directions : (n, 3) unit.
+
+    Returns
+    -------
+    (n,) distances, 0 where a ray hits nothing.
+    """
+    from scipy.spatial import cKDTree
+
+    tri = vertices[faces]  # (M, 3, 3)
+    corner = tri / np.linalg.norm(tri, axis=-1, keepdims=True).clip(1e-300)
+    mean = corner.sum(axis=1)
+    mean_norm = np.linalg.norm(mean, axis=1)
+    mean = mean / mean_norm.clip(1e-300)[:, None]
+    chord = np.linalg.norm(corner - mean[:, None, :], axis=-1).max(axis=1)
+    # Caps wider than a hemisphere (or undefined) are not convex: test those triangles on every ray.
+    chord = np.where((chord < np.sqrt(2.0)) & (mean_norm > 1e-9), chord * (1 + 1e-9) + 1e-12, 2.0 + 1e-9)
+    lists = cKDTree(directions).query_ball_point(mean, chord)
+    counts = np.fromiter((len(x) for x in lists), dtype=np.int64, count=len(lists))
+    t_idx = np.repeat(np.arange(len(faces)), counts)
+    r_idx = np.fromiter((i for x in lists for i in x), dtype=np.int64, count=int(counts.sum()))
+    out = np.zeros(len(directions))
+    if len(t_idx) == 0:
+        return out
+    v0, e1, e2 = tri[t_idx, 0], tri[t_idx, 1] - tri[t_idx, 0], tri[t_idx, 2] - tri[t_idx, 0]
+    d = directions[r_idx]
+    p = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, p)
+    ok = np.abs(det) > 1e-300
+    inv = np.divide(1.0, det, out=np.zeros_like(det), where=ok)
+    s = -v0
+    u = np.einsum("ij,ij->i", s, p) * inv
+    q = np.cross(s, e1)
+    v = np.einsum("ij,ij->i", d, q) * inv
+    t = np.einsum("ij,ij->i", e2, q) * inv
+    eps = 1e-10
+    hit = ok & (u >= -eps) & (v >= -eps) & (u + v <= 1 + eps) & (t > 0)
+    np.maximum.at(out, r_idx[hit], t[hit])
+    return out
+
+
 def resample_star(vertices: np.ndarray, faces: np.ndarray, n: int = 600) -> np.ndarray:
     """Template-form vertices of a closed mesh: outermost ray hit along each template direction.
 
@@ -89,15 +142,9 @@ def resample_star(vertices: np.ndarray, faces: np.ndarray, n: int = 600) -> np.n
     -------
     (n, 3) float64 vertices ``r_i * u_i`` relative to the volume centroid (mm).
     """
-    import trimesh
-
     u = sphere_template(n).directions
     centre = volume_centroid(vertices, faces)
-    mesh = trimesh.Trimesh(vertices - centre, faces, process=False)
-    locations, ray_index, _ = mesh.ray.intersects_location(np.zeros((n, 3)), u, multiple_hits=True)
-    radius = np.zeros(n)
-    if len(ray_index):
-        np.maximum.at(radius, ray_index, np.einsum("ij,ij->i", locations, u[ray_index]))
+    radius = outermost_hits(vertices - centre, faces, u)
     if np.any(radius <= 0):
         raise MeshImportError(f"{int(np.sum(radius <= 0))} template rays from the centroid missed the surface")
     return radius[:, None] * u
