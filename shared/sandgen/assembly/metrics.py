@@ -1,10 +1,13 @@
 """Assembly metrics and checks: world meshes, hull gaps between neighbours (contacts and
 interpenetration), containment, porosity (whole container and a central sub-volume), the contact graph.
 
-Gaps are measured between the grains' convex hulls, the shapes Bullet collides: for a vertex p of one
-grain, max_k(n_k . p - d_k) over the other grain's hull planes is its signed distance to that hull
-(exact inside, a lower bound outside). A pair's gap is the smallest such value over both grains'
-hull vertices; a negative gap is an interpenetration of that depth.
+Gaps are measured between the grains' convex hulls, the shapes Bullet collides, by the separating
+axis test over both hulls' face normals: along the outward normal n of a face (n.x <= d) of one hull,
+min over the other hull's vertices of (n.x - d) is their separation along n. The pair's gap is the
+largest separation over all face normals of both hulls: positive, a lower bound of the distance
+(exact for vertex-face and face-face contacts); negative, an interpenetration of that depth along the
+best face normal (an upper bound of the minimum translation distance). Edge-edge axes are left out:
+with hulls of many faces their normals are dense enough.
 """
 
 from __future__ import annotations
@@ -63,8 +66,11 @@ class Hull:
 
 
 def hull_gap(a: Hull, b: Hull) -> float:
-    """Gap between two hulls (mm): negative for an interpenetration of that depth."""
-    return float(min(b.signed_distance(a.vertices).min(), a.signed_distance(b.vertices).min()))
+    """Gap between two hulls (mm) by the separating axis test over their face normals (module
+    docstring): negative for an interpenetration of that depth."""
+    ab = np.min(b.vertices @ a.normals.T - a.offsets, axis=0).max()
+    ba = np.min(a.vertices @ b.normals.T - b.offsets, axis=0).max()
+    return float(max(ab, ba))
 
 
 def neighbour_pairs(position: np.ndarray, radius: np.ndarray, slack: float) -> np.ndarray:
