@@ -65,3 +65,24 @@ def test_bad_points_are_refused():
         mesh_points(np.zeros((3, 3)))
     with pytest.raises(ValueError):
         mesh_points(np.full((10, 3), np.nan))
+
+
+def test_concurrent_threads_are_serialised_not_fatal():
+    # Unlocked, PyMeshLab from several threads at once aborts the interpreter (double free); run the
+    # check in a child process so a regression fails this test instead of killing the test run.
+    import subprocess
+    import sys
+
+    code = (
+        "import threading\n"
+        "from sandgen.data.synth import synth_grains\n"
+        "from sandgen.geometry.meshing import mesh_points\n"
+        "v, _ = synth_grains(15, seed=0)\n"
+        "out = []\n"
+        "ts = [threading.Thread(target=lambda: out.extend(mesh_points(x).outcome for x in v)) for _ in range(3)]\n"
+        "[t.start() for t in ts]; [t.join() for t in ts]\n"
+        "print(len(out), sum(o != 'failed' for o in out))\n"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=240)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert run.stdout.split() == ["45", "45"]

@@ -19,12 +19,15 @@ synthetic set); a noisy or volumetric cloud, which no surface fits, gives 40-70 
 Otherwise the outcome is ``failed`` with ``watertight`` False and the best attempt's arrays empty:
 no silently bad mesh is returned.
 
-PyMeshLab may abort the whole process when used from a non-main thread: call mesh_points on the
-main thread of a process (use processes, not threads, for parallel meshing).
+PyMeshLab is not thread-safe: concurrent use from several threads aborts the whole process (double
+free, measured here). All PyMeshLab calls therefore go through one module lock, so threads are
+serialised rather than fatal; still, call mesh_points on the main thread of a process and use
+processes, not threads, for parallel meshing.
 """
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,6 +38,7 @@ from sandgen.geometry.sphere import min_sphere
 from sandgen.geometry.template import orient_outward
 
 OUTCOMES = ("ball_pivoting", "repaired", "failed")
+_PYMESHLAB_LOCK = threading.Lock()
 MIN_KEPT = 0.99  # smallest fraction of the points a ball-pivoting mesh may keep
 TANGENT_COS = 0.2  # a face whose normal is this close to perpendicular to its ray is "tangent"
 MAX_TANGENT_AREA = 0.10  # largest area fraction of tangent faces a radial repair may have
@@ -76,18 +80,19 @@ def ball_pivoting(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """
     import pymeshlab
 
-    ms = pymeshlab.MeshSet()
-    ms.add_mesh(pymeshlab.Mesh(vertex_matrix=np.asarray(points, dtype=np.float64)))
-    ms.compute_normal_for_point_clouds(k=5)
-    ms.generate_surface_reconstruction_ball_pivoting()
-    if ms.current_mesh().face_number() > 0:
-        try:
-            ms.meshing_close_holes(maxholesize=len(points))
-        except pymeshlab.PyMeshLabException:
-            pass  # non-manifold input: close holes refuses; the watertight check below rejects it
-        ms.meshing_remove_unreferenced_vertices()
-    mesh = ms.current_mesh()
-    return np.array(mesh.vertex_matrix(), dtype=np.float64), np.array(mesh.face_matrix(), dtype=np.int64)
+    with _PYMESHLAB_LOCK:
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(vertex_matrix=np.asarray(points, dtype=np.float64)))
+        ms.compute_normal_for_point_clouds(k=5)
+        ms.generate_surface_reconstruction_ball_pivoting()
+        if ms.current_mesh().face_number() > 0:
+            try:
+                ms.meshing_close_holes(maxholesize=len(points))
+            except pymeshlab.PyMeshLabException:
+                pass  # non-manifold input: close holes refuses; the watertight check below rejects it
+            ms.meshing_remove_unreferenced_vertices()
+        mesh = ms.current_mesh()
+        return np.array(mesh.vertex_matrix(), dtype=np.float64), np.array(mesh.face_matrix(), dtype=np.int64)
 
 
 def radial_triangulation(points: np.ndarray, centre: np.ndarray) -> np.ndarray | None:
