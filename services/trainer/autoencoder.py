@@ -54,6 +54,27 @@ def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, batch_si
     return {"chamfer": float(torch.cat(cd).mean()), "size_ratio": float(torch.cat(ratio).mean())}
 
 
+@torch.no_grad()
+def reconstruction_sizes(model: PointAutoencoder, points_mm: np.ndarray, features: np.ndarray, scale_mm: float) -> dict:
+    """How the reconstructions of the (unrotated) grains compare in size D with the grains.
+
+    Returns
+    -------
+    dict: `D_ratio_median` (median of D(reconstruction) / D(grain)) and `size_rel_diff`
+    (reconstruction statistic / grain statistic - 1, per stats.size_stats key).
+    """
+    from sandgen.geometry.sphere import min_sphere_diameter
+    from sandgen.geometry.stats import size_stats
+
+    model.eval()
+    x = torch.from_numpy(preprocess.model_inputs(preprocess.normalise(points_mm, scale_mm), features))
+    rec = np.concatenate([model(x[i : i + 256]).numpy() for i in range(0, len(x), 256)]) * scale_mm
+    d_rec = np.array([min_sphere_diameter(p) for p in rec])
+    d_in = np.array([min_sphere_diameter(p) for p in points_mm])
+    s_rec, s_in = size_stats(d_rec), size_stats(d_in)
+    return {"D_ratio_median": float(np.median(d_rec / d_in)), "size_rel_diff": {k: s_rec[k] / s_in[k] - 1.0 for k in s_in}}
+
+
 def train_autoencoder(
     data_dir: Path,
     model_dir: Path,
@@ -148,6 +169,7 @@ def train_autoencoder(
         "train_chamfer": train_eval["chamfer"], "val_chamfer": val_eval["chamfer"],
         "train_chamfer_mm2": train_eval["chamfer"] * scale**2, "val_chamfer_mm2": val_eval["chamfer"] * scale**2,
         "val_size_ratio": val_eval["size_ratio"],
+        "reconstruction": reconstruction_sizes(model, points, feats, scale),
     }
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 n_points=n, training={"data": str(data_dir), "grains": len(points), "autoencoder": block})

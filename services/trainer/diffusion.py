@@ -19,6 +19,7 @@ from sandgen.model.presets import get_preset
 from services.trainer.common import EMA, load_checkpoint, model_version, save_checkpoint, set_threads
 
 CHECKPOINT = "diffusion_ckpt.pt"
+LATENT_MEAN = "latent_mean.npy"  # (784,) float32 per-channel mean of the training latents
 
 
 def load_autoencoder(model_dir: Path) -> PointAutoencoder:
@@ -90,7 +91,12 @@ def train_diffusion(
     if card.get("dataset_hash") != preprocess.dataset_hash(points):
         raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
     z = encode_grains(model_dir, points)
-    latent_mean, latent_std = float(z.mean()), float(z.std())
+    # per-channel mean, one scalar scale: the channel means spread far more than the grains vary
+    # within a channel, so a scalar mean would leave the data a small wiggle around a large offset;
+    # a per-channel scale would amplify channels of tiny variance (DESIGN.md, traps)
+    latent_mean = z.mean(axis=0).astype(np.float32)
+    latent_std = float((z - latent_mean).std())
+    np.save(model_dir / LATENT_MEAN, latent_mean)
     x0_all = torch.from_numpy((z - latent_mean) / latent_std)
 
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
@@ -145,7 +151,8 @@ def train_diffusion(
              "threads": threads, "grains": len(points), "parameters": n_parameters(net),
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
     update_card(model_dir, version=model_version(preset, card["dataset_hash"]), preset=preset,
-                latent_mean=latent_mean, latent_std=latent_std, denoiser=cfg["denoiser"],
+                latent_mean=LATENT_MEAN, latent_std=latent_std, denoiser=cfg["denoiser"],
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)"},
-                training={"data": str(data_dir), "diffusion": block})
+                training={"data": str(data_dir), "diffusion": block},
+                **({} if "sampling" in card else {"sampling": cfg["sampling"]}))
     return block

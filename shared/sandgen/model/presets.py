@@ -1,7 +1,8 @@
 """Training presets: `paper` (the paper's settings, GPU), `cpu` (trains on two CPU cores), `tiny` (tests).
 
-Each preset gives the autoencoder schedule, the denoiser config (stored in model.json) and the
-diffusion training schedule.
+Each preset gives the autoencoder schedule, the denoiser config (stored in model.json), the
+diffusion training schedule and the initial sampling defaults (`sandgen bench sampling
+--write-card` replaces them with the K chosen from the measured curve).
 """
 
 from __future__ import annotations
@@ -13,16 +14,19 @@ PRESETS = {
         "autoencoder": {"epochs": 1000, "batch_size": 16, "lr": 1e-3},
         "denoiser": {"kind": "unet", "base": 32, "mults": [1, 2, 4, 8], "attention": [32, 16, 8], "time_dim": 128},
         "diffusion": {"steps": 100_000, "batch_size": 128, "lr": 1e-4, "ema": 0.9999, "timesteps": 1000},
+        "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
         "autoencoder": {"epochs": 150, "batch_size": 16, "lr": 1e-3},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 12_000, "batch_size": 128, "lr": 3e-4, "ema": 0.999, "timesteps": 1000},
+        "sampling": {"default_sampler": "ddim", "default_steps": 50},
     },
     "tiny": {
         "autoencoder": {"epochs": 2, "batch_size": 16, "lr": 1e-3},
         "denoiser": {"kind": "mlp", "hidden": 64, "blocks": 1, "time_dim": 32},
         "diffusion": {"steps": 30, "batch_size": 16, "lr": 1e-3, "ema": 0.9, "timesteps": 1000},
+        "sampling": {"default_sampler": "ddim", "default_steps": 10},
     },
 }
 

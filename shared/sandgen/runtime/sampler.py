@@ -77,13 +77,14 @@ class Sampler:
             raise ValueError(f"unknown backend {backend!r}: one of {', '.join(BACKENDS)}")
         self.model_dir = Path(model_dir)
         self.card = read_card(self.model_dir)
-        needed = ["scale_mm", "latent_std", "denoiser", "n_points"]
+        needed = ["scale_mm", "latent_mean", "latent_std", "denoiser", "n_points"]
         missing = [k for k in needed if k not in self.card]
         if missing:
             raise FileNotFoundError(f"{self.model_dir} is not a trained model directory (model.json lacks {missing})")
         self.backend = backend
         self.model_version = self.card.get("version", "unknown")
         self.diffusion = GaussianDiffusion(linear_betas(self.card["diffusion"]["timesteps"]))
+        self.latent_mean = np.load(self.model_dir / self.card["latent_mean"]).astype(np.float32)
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
@@ -100,7 +101,7 @@ class Sampler:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
                 x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps)
-                out.append(x0.numpy() * self.card["latent_std"] + self.card.get("latent_mean", 0.0))
+                out.append(x0.numpy() * self.card["latent_std"] + self.latent_mean)
                 bar.update(b)
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
 
