@@ -44,12 +44,16 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
     if deepest > am.MAX_INTERPENETRATION_D * median_d:
         raise DepositionError(f"interpenetration {deepest:.4g} mm between neighbours exceeds "
                               f"{am.MAX_INTERPENETRATION_D:.0%} of the median D ({median_d:.4g} mm)")
-    # Porosity below the rough top (one median D under the rim) and in a central sub-volume away from
-    # the wall and floor by w.
+    # Porosity below the rough top (one median D under the rim), and in a central sub-volume away from
+    # the wall by w_r and from the floor and that top by w_z. None where a region is empty.
     top = container.height_mm - median_d
-    solid, region = am.solid_volume(world, faces, container.radius_mm, 0.0, top)
-    w = min(2.0 * median_d, container.radius_mm / 3.0)
-    c_solid, c_region = am.solid_volume(world, faces, container.radius_mm - w, w, top - w)
+    w_r = min(2.0 * median_d, container.radius_mm / 3.0)
+    w_z = min(2.0 * median_d, top / 4.0)
+    porosity = central = None
+    if top > 0:
+        solid, region = am.solid_volume(world, faces, container.radius_mm, 0.0, top)
+        c_solid, c_region = am.solid_volume(world, faces, container.radius_mm - w_r, w_z, top - w_z)
+        porosity, central = 1.0 - solid / region, 1.0 - c_solid / c_region
     graph = am.contact_graph(len(world), pairs, gaps, contact_tol_d * median_d)
     by_tol = {}
     for t in am.CONTACT_TOLERANCES_D:
@@ -57,10 +61,10 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
         by_tol[f"{t:g}"] = 2.0 * g.number_of_edges() / len(world)
     out = {
         "grains": len(world),
-        "porosity": 1.0 - solid / region,
+        "porosity": porosity,
         "porosity_region": {"radius_mm": container.radius_mm, "z_mm": [0.0, top]},
-        "porosity_central": 1.0 - c_solid / c_region,
-        "porosity_central_region": {"radius_mm": container.radius_mm - w, "z_mm": [w, top - w]},
+        "porosity_central": central,
+        "porosity_central_region": {"radius_mm": container.radius_mm - w_r, "z_mm": [w_z, top - w_z]},
         **am.graph_metrics(graph),
         "contact_tolerance_mm": contact_tol_d * median_d,
         "contact_tolerance_median_d": contact_tol_d,

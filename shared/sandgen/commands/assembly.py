@@ -108,9 +108,12 @@ def assemble(
         fail(f"assembly failed: {exc}")
     bar.close()
     result = {"out": str(out), "seconds": round(time.time() - t0, 2), **metrics}
+    def fmt3(x):
+        return "n/a" if x is None else f"{x:.3f}"
+
     emit(result, as_json,
-         f"wrote {out}: {metrics['grains']} grains, porosity {metrics['porosity']:.3f} "
-         f"(central {metrics['porosity_central']:.3f}), CN {metrics['CN']:.2f}, "
+         f"wrote {out}: {metrics['grains']} grains, porosity {fmt3(metrics['porosity'])} "
+         f"(central {fmt3(metrics['porosity_central'])}), CN {metrics['CN']:.2f}, "
          f"transitivity {metrics['transitivity']:.3f}, local efficiency {metrics['local_efficiency']:.3f}")
 
 
