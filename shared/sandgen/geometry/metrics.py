@@ -59,13 +59,34 @@ def orientation_tensor(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     -------
     (..., 3, 3) symmetric tensor with trace 1.
     """
-    # With x_k the face cross product (|x_k| = 2 A_k, n_k = x_k / |x_k|): A_k n_k n_k^T = w_k w_k^T / 2
-    # for w_k = x_k / sqrt(|x_k|), so the tensor is one matrix product.
-    _, x = _corner_cross(vertices, faces)
-    norm = np.linalg.norm(x, axis=-1)
+    return _tensor_from_cross(_corner_cross(np.asarray(vertices, dtype=np.float64), faces)[1])
+
+
+def _tensor_from_cross(x: np.ndarray, norm: np.ndarray | None = None) -> np.ndarray:
+    """Orientation tensor from face cross products x (..., m, 3) (and their norms, if known)."""
+    # |x_k| = 2 A_k and n_k = x_k / |x_k|, so A_k n_k n_k^T = w_k w_k^T / 2 for w_k = x_k / sqrt(|x_k|):
+    # the tensor is one matrix product.
+    norm = np.linalg.norm(x, axis=-1) if norm is None else norm
     w = x / np.sqrt(np.where(norm > 0, norm, 1.0))[..., None]
-    t = np.swapaxes(w, -1, -2) @ w
-    return t / norm.sum(axis=-1)[..., None, None]
+    return (np.swapaxes(w, -1, -2) @ w) / norm.sum(axis=-1)[..., None, None]
+
+
+def surface_measures(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, ...]:
+    """C, F, E, volume and area of a batch of meshes sharing ``faces``, from one pass over the faces.
+
+    Parameters
+    ----------
+    vertices : (B, n, 3) float; faces : (m, 3) int.
+
+    Returns
+    -------
+    C, F, E, volume (unit^3), area (unit^2): each (B,).
+    """
+    p0, x = _corner_cross(np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64))
+    norm = np.linalg.norm(x, axis=-1)
+    c, f, e = cfe_from_tensor(_tensor_from_cross(x, norm))
+    vol = np.einsum("...i,...i->...", p0, x).sum(axis=-1) / 6.0
+    return c, f, e, vol, 0.5 * norm.sum(axis=-1)
 
 
 def cfe_from_tensor(tensor: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -135,18 +156,26 @@ def grain_metrics(vertices: np.ndarray, faces: np.ndarray, watertight: bool | No
     """
     v = np.asarray(vertices, dtype=np.float64)
     f = np.asarray(faces, dtype=np.int64)
-    c, fl, e = cfe(v, f)
-    _, areas = face_normals_areas(v, f)
-    return {
-        "D": min_sphere_diameter(v),
-        "C": c,
-        "F": fl,
-        "E": e,
-        "volume": float(volume(v, f)),
-        "area": float(areas.sum()),
-        "watertight": bool(is_watertight(f, len(v)) if watertight is None else watertight),
-        "n_vertices": int(len(v)),
-    }
+    tight = is_watertight(f, len(v)) if watertight is None else watertight
+    return _rows(v[None], f, tight)[0]
+
+
+def _rows(verts: np.ndarray, faces: np.ndarray, watertight: bool) -> list[dict]:
+    """Metric dicts of a (B, n, 3) batch sharing ``faces``."""
+    c, fl, e, vol, area = surface_measures(verts, faces)
+    return [
+        {
+            "D": min_sphere_diameter(verts[j]),
+            "C": float(c[j]),
+            "F": float(fl[j]),
+            "E": float(e[j]),
+            "volume": float(vol[j]),
+            "area": float(area[j]),
+            "watertight": bool(watertight),
+            "n_vertices": int(verts.shape[1]),
+        }
+        for j in range(len(verts))
+    ]
 
 
 def batch_metrics(meshes: Iterable[tuple[np.ndarray, np.ndarray]]) -> list[dict]:
@@ -174,19 +203,6 @@ def batch_metrics(meshes: Iterable[tuple[np.ndarray, np.ndarray]]) -> list[dict]
         tight = is_watertight(faces, len(meshes[members[0]][0]))
         for lo in range(0, len(members), _BATCH):  # bounded memory for large sets
             idx = members[lo : lo + _BATCH]
-            verts = np.stack([meshes[i][0] for i in idx])
-            c, fl, e = cfe_from_tensor(orientation_tensor(verts, faces))
-            vol = volume(verts, faces)
-            area = face_normals_areas(verts, faces)[1].sum(axis=-1)
-            for j, i in enumerate(idx):
-                out[i] = {
-                    "D": min_sphere_diameter(verts[j]),
-                    "C": float(c[j]),
-                    "F": float(fl[j]),
-                    "E": float(e[j]),
-                    "volume": float(vol[j]),
-                    "area": float(area[j]),
-                    "watertight": bool(tight),
-                    "n_vertices": int(verts.shape[1]),
-                }
+            for i, row in zip(idx, _rows(np.stack([meshes[i][0] for i in idx]), faces, tight)):
+                out[i] = row
     return out
