@@ -19,7 +19,7 @@ import numpy as np
 
 from sandgen.assembly.deposition import Container, DepositionError
 from sandgen.cliutil import to_json
-from sandgen.assembly.selection import Filters, PoolGrain, choose, expected_count, pool_size
+from sandgen.assembly.selection import Filters, PoolGrain, choose, expected_count
 
 log = logging.getLogger(__name__)
 
@@ -149,7 +149,8 @@ def _prepare(s, settings, assembly_id: str) -> dict:
             return fail("source 'reference' needs SANDGEN_REFERENCE_DIR on the server")
     else:
         ids, volumes = catalog_candidates(s, filters)
-        needed = pool_size(expected_count(container.volume_mm3, float(volumes.mean()))) if len(ids) else 1
+        # As many as the container is expected to take (the pool draws up to pool_size of them).
+        needed = expected_count(container.volume_mm3, float(volumes.mean())) if len(ids) else 1
         if len(ids) < needed:
             rounds = int(params.get("generation_rounds", 0))
             if rounds >= MAX_GENERATION_ROUNDS:
