@@ -1,0 +1,45 @@
+"""`sandgen assemble` from the command line: a reference pour to a bundle, and clear errors."""
+
+import json
+import subprocess
+import sys
+import zipfile
+
+import pytest
+
+
+def sandgen(*args):
+    return subprocess.run([sys.executable, "-m", "sandgen.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_assemble_from_reference_folder(small_reference, tmp_path):
+    out = tmp_path / "bundle.zip"
+    r = sandgen("assemble", "--source", "reference", "--reference", str(small_reference), "--diameter", "1.0",
+                "--height", "0.5", "--seed", "3", "--format", "stl", "--out", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    m = json.loads(r.stdout)
+    assert m["out"] == str(out) and m["grains"] >= 10 and m["container"] == {"diameter_mm": 1.0, "height_mm": 0.5}
+    assert m["grain_stats"]["count"] == m["grains"] and m["CN"] > 1
+    with zipfile.ZipFile(out) as z:
+        assert json.loads(z.read("manifest.json"))["source"]["reference"] == str(small_reference)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--source", "reference"], "needs --reference"),
+    (["--source", "nowhere"], "--source must be"),
+    (["--format", "obj"], "--format must be"),
+    (["--d-min", "0.4", "--d-max", "0.2"], "d_min must not exceed d_max"),
+    (["--c", "0.8", "0.2"], "C range"),
+    (["--height", "-1"], "container"),
+])
+def test_bad_arguments_fail_clearly(args, message, tmp_path):
+    r = sandgen("assemble", *args, "--out", str(tmp_path / "x.zip"))
+    assert r.returncode == 2
+    assert message in r.stderr
+    assert not (tmp_path / "x.zip").exists()
+
+
+def test_too_few_reference_grains(small_reference, tmp_path):
+    r = sandgen("assemble", "--source", "reference", "--reference", str(small_reference), "--height", "5",
+                "--out", str(tmp_path / "x.zip"))
+    assert r.returncode == 2 and "needed to fill the container" in r.stderr
