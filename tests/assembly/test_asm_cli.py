@@ -43,3 +43,18 @@ def test_too_few_reference_grains(small_reference, tmp_path):
     r = sandgen("assemble", "--source", "reference", "--reference", str(small_reference), "--height", "5",
                 "--out", str(tmp_path / "x.zip"))
     assert r.returncode == 2 and "needed to fill the container" in r.stderr
+
+
+def test_catalog_source_without_grains_fails_clearly(tmp_path):
+    import os
+
+    from sandgen.catalog.db import upgrade
+    from sandgen.config import Settings
+
+    (tmp_path / "data").mkdir()
+    upgrade(Settings(sandgen_data_dir=tmp_path / "data", database_url=None).catalog_url)
+    env = {k: v for k, v in os.environ.items() if k not in ("DATABASE_URL", "CELERY_BROKER_URL")}
+    env["SANDGEN_DATA_DIR"] = str(tmp_path / "data")
+    r = subprocess.run([sys.executable, "-m", "sandgen.cli", "assemble", "--source", "catalog", "--d-min", "0.2",
+                        "--out", str(tmp_path / "x.zip")], capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 2 and "no catalog grain matches" in r.stderr
