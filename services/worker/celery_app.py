@@ -11,7 +11,7 @@ from celery import Celery
 
 from sandgen.config import Settings
 
-TASK_MODULES = ["services.worker.tasks", "services.worker.deposition"]
+TASK_MODULES = ["services.worker.tasks", "services.worker.deposition", "services.worker.reconcile"]
 
 
 def make_celery(settings: Settings | None = None) -> Celery:
