@@ -237,11 +237,11 @@ class Scene:
         self._make_bodies(new, passive=False)
         for ob, vol, margin in zip(new, volumes, margins):
             ob.rigid_body.mass = float(vol)  # unit density: only mass ratios matter
-            if self.p["collision"] == "convex_hull":
-                # Bullet inflates the (simplified) hull by the margin: the collided shape covers the
-                # grain's full hull. Mesh shapes keep Blender's default margin.
-                ob.rigid_body.use_margin = True
-                ob.rigid_body.collision_margin = float(margin)
+            # Bullet inflates a (simplified) hull by the margin, so the collided shape covers the
+            # grain's full hull; a triangle-mesh shape gets a thin margin (1 % of the median D)
+            # instead of Blender's default 0.04 units (4 % here).
+            ob.rigid_body.use_margin = True
+            ob.rigid_body.collision_margin = float(margin) if self.p["collision"] == "convex_hull" else 0.01
         self.grains.extend(new)
 
     def restart(self) -> None:
