@@ -46,18 +46,28 @@ def test_radial_triangulation_from_the_star_centre_is_the_template():
     assert got is not None and canon(got) == canon(faces)
 
 
-def test_volumetric_cloud_fails_loudly():
-    # Points filling a ball, not lying on a surface: neither path may pretend it is a grain.
-    pts = np.random.default_rng(2).normal(size=(600, 3)) * 0.1
-    res = mesh_points(pts)
+def test_noisy_cloud_is_repaired_into_a_closed_surface_through_every_point():
+    # Point noise (as in decoded clouds) defeats ball pivoting; the repair still closes the surface
+    # through every point, unsmoothed (the noise shows: normals spread, C rises).
+    v, faces = synth_grains(3, seed=0)
+    rng = np.random.default_rng(0)
+    for grain in v:
+        noisy = grain + rng.normal(size=(600, 3)) * 0.03 * np.ptp(grain, axis=0).max()
+        res = mesh_points(noisy)
+        assert res.outcome == "repaired"
+        _check_closed(res, noisy)
+        np.testing.assert_array_equal(res.vertices, noisy)
+        assert grain_metrics(res.vertices, res.faces)["C"] > grain_metrics(grain, faces)["C"]
+
+
+def test_degenerate_cloud_fails_loudly():
+    # Every point twice: two points share each direction from any centre, ball pivoting keeps one
+    # of each; no closed surface through all points exists.
+    p = sphere_template(300).directions * 0.1
+    res = mesh_points(np.vstack([p, p]))
     assert res.outcome == "failed" and not res.watertight and len(res.faces) == 0 and len(res.vertices) == 0
-
-
-def test_noisy_surface_is_refused_by_the_repair():
-    v, _ = synth_grains(1, seed=0)
-    noisy = v[0] + np.random.default_rng(0).normal(size=(600, 3)) * 0.2 * np.abs(v[0]).max()
-    assert radial_triangulation(noisy, noisy.mean(axis=0)) is None
-    assert radial_triangulation(v[0], v[0].mean(axis=0)) is not None
+    flat = np.column_stack([np.random.default_rng(0).normal(size=(100, 2)), np.zeros(100)])
+    assert mesh_points(flat).outcome == "failed"
 
 
 def test_bad_points_are_refused():

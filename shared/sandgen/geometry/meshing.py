@@ -10,14 +10,14 @@ Repair path (outcome ``repaired``), for clouds where ball pivoting leaves holes 
 edges: radial re-triangulation. The unit directions of the points seen from a centre (the centroid,
 then the minimum-sphere centre) are triangulated by their convex hull, which is a closed sphere
 triangulation; carried back to the original points it is a closed star-shaped surface through
-every point. It is accepted only if every face is oriented outward seen from the centre (then the
-surface is embedded: faces lie in disjoint cones from the centre, no self-intersection) and the
-surface is not spiky: at most 10 % of its area may be in faces within 12 degrees of tangent to the
-rays (|cos| < 0.2 between normal and ray). Points on a grain surface give none (0 % over the
-synthetic set); a noisy or volumetric cloud, which no surface fits, gives 40-70 % and is refused.
+every point, with its vertices exactly the input points. It is accepted only if every face is
+oriented outward seen from the centre; then the surface is embedded (each face lies in its own
+cone from the centre, so faces cannot cross). It is as rough as the cloud: a cloud with point
+noise gives a rough closed surface, and its C/F/E say so (the surface is not smoothed).
 
-Otherwise the outcome is ``failed`` with ``watertight`` False and the best attempt's arrays empty:
-no silently bad mesh is returned.
+Otherwise the outcome is ``failed`` with ``watertight`` False and empty arrays: this happens only
+when no closed surface through the points is found (coincident or coplanar points, so that two
+points share a direction from every centre tried). No silently open or folded mesh is returned.
 
 PyMeshLab is not thread-safe: concurrent use from several threads aborts the whole process (double
 free, measured here). All PyMeshLab calls therefore go through one module lock, so threads are
@@ -33,15 +33,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from sandgen.geometry.metrics import face_normals_areas, is_watertight, volume
+from sandgen.geometry.metrics import is_watertight, volume
 from sandgen.geometry.sphere import min_sphere
 from sandgen.geometry.template import orient_outward
 
 OUTCOMES = ("ball_pivoting", "repaired", "failed")
 _PYMESHLAB_LOCK = threading.Lock()
 MIN_KEPT = 0.99  # smallest fraction of the points a ball-pivoting mesh may keep
-TANGENT_COS = 0.2  # a face whose normal is this close to perpendicular to its ray is "tangent"
-MAX_TANGENT_AREA = 0.10  # largest area fraction of tangent faces a radial repair may have
 
 
 @dataclass
@@ -55,16 +53,10 @@ class MeshResult:
 
 
 def _star_ok(vertices: np.ndarray, faces: np.ndarray, centre: np.ndarray) -> bool:
-    """True when every face is oriented outward seen from ``centre`` (star-shaped, embedded) and
-    at most MAX_TANGENT_AREA of the area lies in faces nearly tangent to their rays."""
+    """True when every face is oriented outward seen from ``centre`` (star-shaped, embedded)."""
     tri = vertices[faces] - centre
     det = np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2]))
-    if not np.all(det > 0):
-        return False
-    normals, areas = face_normals_areas(vertices, faces)
-    ray = tri.mean(axis=1)
-    cos = np.einsum("ij,ij->i", normals, ray) / np.linalg.norm(ray, axis=1)
-    return bool(areas[cos < TANGENT_COS].sum() <= MAX_TANGENT_AREA * areas.sum())
+    return bool(np.all(det > 0))
 
 
 def ball_pivoting(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -101,7 +93,7 @@ def radial_triangulation(points: np.ndarray, centre: np.ndarray) -> np.ndarray |
     Returns
     -------
     (2n-4, 3) int64 faces oriented outward, or None when the points are not star-shaped about
-    ``centre`` (coincident directions, a face folded back, or a spiky surface: see module doc).
+    ``centre`` (coincident directions or a face folded back).
     """
     d = points - centre
     r = np.linalg.norm(d, axis=1)
