@@ -30,6 +30,14 @@ def test_round_trip(tmp_path):
     assert pts.shape == (5, 600, 3) and pts.dtype == np.float32
 
 
+def test_rewriting_a_folder_leaves_only_the_new_grains(tmp_path):
+    verts, faces = synth_grains(4, seed=0)
+    write_grain_folder(tmp_path, ["a", "b", "c", "d"], [(v, faces) for v in verts], {"kind": "synthetic"})
+    write_grain_folder(tmp_path, ["b", "e"], [(v, faces) for v in verts[:2]], {"kind": "synthetic"})
+    assert sorted(p.name for p in (tmp_path / "grains").iterdir()) == ["b.ply", "e.ply"]
+    assert read_grain_folder(tmp_path).names == ["b", "e"]
+
+
 def test_numeric_looking_names_stay_strings(tmp_path):
     verts, faces = synth_grains(2, seed=0)
     write_grain_folder(tmp_path, ["0001", "2.5"], [(v, faces) for v in verts], {"kind": "imported"})

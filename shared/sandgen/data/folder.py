@@ -55,7 +55,8 @@ def write_grain_folder(
     metrics: Sequence[dict] | None = None,
     progress: bool = False,
 ) -> Path:
-    """Write a grain folder (creates DIR and DIR/grains; files of the same names are replaced).
+    """Write a grain folder (creates DIR and DIR/grains). Rewriting a folder replaces it: PLY files
+    of DIR/grains that are not among ``names`` (left by an earlier, larger set) are removed.
 
     Parameters
     ----------
@@ -91,6 +92,10 @@ def write_grain_folder(
 
     out = Path(directory)
     (out / "grains").mkdir(parents=True, exist_ok=True)
+    keep = {f"{name}.ply" for name in names}
+    for stale in (out / "grains").glob("*.ply"):
+        if stale.name not in keep:
+            stale.unlink()
     for name, (v, f) in tqdm(zip(names, meshes), total=len(names), desc="write", unit="grain", disable=not progress):
         write_mesh(out / "grains" / f"{name}.ply", v, f)
     columns = ["name", *METRIC_KEYS, *extra_columns]
