@@ -12,6 +12,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -69,7 +70,7 @@ class PourParams:
     max_frames_per_wave: int = 1500
     max_waves: int = 10
     first_wave_fraction: float = 0.9
-    timeout_s: float = 3600.0
+    timeout_s: float | None = None  # None: 600 s + 2 s per expected grain
     extra: dict = field(default_factory=dict)
 
 
@@ -196,8 +197,6 @@ def run_pour(meshes: list[tuple[np.ndarray, np.ndarray]], volumes: np.ndarray, c
         log: list[str] = []
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
                                 cwd=tmp)
-        import threading
-
         def read() -> None:
             for line in proc.stdout:
                 if line.startswith("WAVE ") and progress is not None:
@@ -207,12 +206,13 @@ def run_pour(meshes: list[tuple[np.ndarray, np.ndarray]], volumes: np.ndarray, c
 
         reader = threading.Thread(target=read, daemon=True)
         reader.start()
+        timeout = params.timeout_s if params.timeout_s is not None else 600.0 + 2.0 * expected
         try:
-            rc = proc.wait(timeout=params.timeout_s)
+            rc = proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
-            raise DepositionError(f"timed out: the Blender pour ran longer than {params.timeout_s:.0f} s") from None
+            raise DepositionError(f"timed out: the Blender pour ran longer than {timeout:.0f} s") from None
         reader.join(timeout=5)
         if dst.exists():
             out = np.load(dst, allow_pickle=False)
