@@ -372,7 +372,9 @@ def pour(data, params: dict, progress=None) -> dict:
         if level >= target:
             break
         # Correct the count from what the pour has shown: grains per mm of fill so far.
-        needed = int(math.ceil(len(used) * target / max(level, 1e-9) * 1.02)) - len(used)
+        # A few percent over, so that the last waves are not many small ones (each costs a fall and
+        # a settling of the whole packing); grains above the container are struck off afterwards.
+        needed = int(math.ceil(len(used) * target / max(level, 1e-9) * 1.05)) - len(used)
         next_wave = max(int(params["min_wave"]), needed)
     else:
         raise PourFailure(f"container not filled after {params['max_waves']} waves "

@@ -141,7 +141,7 @@ def scene_params(container: Container, median_d: float, expected: int, p: PourPa
         wall_segments=48,
         fill_height_mm=container.height_mm,
         expected_count=int(expected),
-        min_wave=max(3, int(math.ceil(0.25 * math.pi * container.radius_mm ** 2 / median_d ** 2))),
+        min_wave=max(3, int(math.ceil(0.5 * math.pi * container.radius_mm ** 2 / median_d ** 2))),  # half a layer
         drop_mm=drop,
     )
     params.update(p.extra)
