@@ -65,3 +65,25 @@ def test_calibration_against_the_paper_database_row():
     for key in ("C", "F", "E"):
         assert s["shape"][f"{key}_mean"] == pytest.approx(PAPER["shape"][f"{key}_mean"], abs=0.02), key
         assert s["shape"][f"{key}_std"] == pytest.approx(PAPER["shape"][f"{key}_std"], abs=0.03), key
+
+
+def test_shape_fit_recovers_from_a_perturbed_start():
+    from dataclasses import replace
+
+    from sandgen.data.synth import ShapeParams, fit_shape_params, unit_shapes
+
+    target_params = ShapeParams()
+    t = sphere_template(600)
+
+    def table(params, n=200):
+        r = unit_shapes(np.random.default_rng(0), n, params)
+        c, f, e = cfe(r[:, :, None] * t.directions, t.faces)
+        return dict(C_mean=c.mean(), F_mean=f.mean(), E_mean=e.mean(), C_std=c.std(), F_std=f.std(), E_std=e.std())
+
+    def misfit(params):
+        got, want = table(params), table(target_params)
+        return sum((got[k] - want[k]) ** 2 for k in want)
+
+    start = replace(target_params, flat_mean=0.85, rough=0.12)
+    fitted = fit_shape_params(table(target_params), n=200, start=start, max_evals=50)
+    assert misfit(fitted) < 0.3 * misfit(start)  # the fit is a descent (a few minutes to converge)

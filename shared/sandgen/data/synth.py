@@ -5,18 +5,20 @@ Shape model. Each grain is star-shaped over the 600-direction template: vertex i
 
     r(u) = rho_E(R^T u) * exp(g(u)),   g(u) = sum_{l=2..L} sum_m a_lm Y_lm(u),
 
-with Y_lm the real orthonormal spherical harmonics, a_lm ~ N(0, s^2 P_l) and a power-law degree
-spectrum P_l ~ l^-beta (normalised so that g has standard deviation s on the sphere), as used to
-describe sand morphology in the spherical-harmonic literature. rho_E is the radius of an ellipsoid
+with Y_lm the real orthonormal spherical harmonics and independent Gaussian a_lm whose degree power
+(sum over m of the variances) follows a power law P_l ~ l^-beta, shared equally by the 2l+1
+orders, normalised so that g has root-mean-square s over the sphere: the power-law spectrum used to
+describe sand morphology in the spherical-harmonic literature. The roughness s varies per grain
+(log-normal around ``rough``). rho_E is the radius of an ellipsoid
 of semi-axes (1, b, c) along a direction, R a uniformly random rotation. The axis ratios b/a ("form
 elongation") and c/b ("form flatness") are Beta distributed; their parameters and the roughness
 were fitted (``fit_shape_params``) so that the population C/F/E means and standard deviations
 match the paper's database row.
 
-Size. Target diameters come from a normal law truncated to the paper's [min, max] and fitted to
-its D10, D30, median, D60, mean and std (``fit_size_params``); they are drawn by stratified
-sampling (one uniform per 1/N quantile stratum, shuffled), so a set of N grains reproduces the
-gradation closely. Each grain is scaled so that its exact minimum-sphere diameter equals its target.
+Size. Target diameters come from a smooth monotone inverse CDF (PCHIP) through the paper's min,
+D10, D30, median, D60 and max, with two upper-tail knots fitted so that the law's mean and std are
+the paper's (``fit_size_params``); they are drawn by stratified sampling (one uniform per 1/N
+probability stratum, shuffled), so a set of N grains reproduces the gradation closely. Each grain is scaled so that its exact minimum-sphere diameter equals its target.
 
 Everything is deterministic per seed (one numpy Generator, fixed draw order).
 """
@@ -160,8 +162,9 @@ def synth_grains(n: int, seed: int, shape: ShapeParams = ShapeParams(), size: Si
 
     Returns
     -------
-    vertices : (n, 600, 3) float64 in mm, centred on each grain's minimum-sphere centre is *not*
-    guaranteed (the vertex centroid is near the origin); faces : (1196, 3) int64, shared by all.
+    vertices : (n, 600, 3) float64 in mm, vertex i on template direction i from the origin (the
+    star centre; the vertex centroid is near, not at, the origin); faces : (1196, 3) int64, the
+    template's, shared by all.
     """
     if n < 1:
         raise ValueError("n must be at least 1")
