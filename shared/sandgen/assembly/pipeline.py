@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Callable
 
@@ -103,8 +104,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
     if not grains:
         raise ValueError("no grains to pour")
-    params = params or PourParams()
-    params.seed = int(seed)
+    params = dataclasses.replace(params or PourParams(), seed=int(seed))
     gm = [_grain_metrics(g) for g in grains]
     local, faces = [], []
     for g in grains:

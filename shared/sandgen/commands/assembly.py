@@ -159,13 +159,12 @@ def bench_assembly(
                            {"kind": "synthetic", "seed": seed, **params_meta()}, metrics=batch_metrics(meshes))
         report["synth_seconds"] = round(time.time() - t, 2)
     _, rows = read_manifest(reference)
-    D = np.array([r["D"] for r in rows])
-    vol = np.array([r["volume"] for r in rows])
+    D, C, F, E, vol = (np.array([float(r[k]) for r in rows]) for k in ("D", "C", "F", "E", "volume"))
     cases = [("small", small, Filters())]
     if not skip_large:
         cases.append(("range_A", large, Filters(d_min=RANGE_A[0], d_max=RANGE_A[1])))
     for name, count, flt in cases:
-        mask = flt.mask(D, D * 0, D * 0, D * 0)
+        mask = flt.mask(D, C, F, E)
         if not mask.any():
             fail(f"no grain of {reference} matches {name}")
         radius = 0.7

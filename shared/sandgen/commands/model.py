@@ -144,6 +144,7 @@ def compare_cmd(
     heldout: Optional[Path] = typer.Option(None, help="Held-out grains (not trained on) for the memorisation baseline."),
     plots: Optional[Path] = typer.Option(None, help="Folder for gradation.png and ternary.png."),
     seed: int = typer.Option(0, help="Subsampling seed."),
+    card: Optional[Path] = typer.Option(None, "--card", help="Model directory whose model.json records these figures (evaluation block)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Compare generated grains with reference grains: the paper's tables, KS, MMD/COV/1-NNA-CD, memorisation."""
@@ -158,6 +159,18 @@ def compare_cmd(
         res = compare_folders(generated, reference, n_grains=grains, n_points=points, seed=seed, heldout=heldout, plots=plots)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
+    if card is not None:
+        from sandgen.data.folder import read_manifest
+        from sandgen.model.card import read_card, update_card
+
+        if not read_card(card):
+            fail(f"{card} has no model.json")
+        meta, _ = read_manifest(generated)
+        update_card(card, evaluation={
+            "generated": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
+            "reference": {"dir": str(reference), "count": res["reference"]["count"]},
+            **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "ks",
+                                   "point_cloud", "memorisation")}})
     emit(res, as_json, _compare_text(res))
 
 

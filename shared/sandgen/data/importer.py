@@ -44,7 +44,10 @@ class ImportReport:
 
 
 def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Weld duplicate vertices, drop degenerate faces, fix winding and fill small holes (trimesh).
+    """Weld duplicate vertices, drop degenerate faces, fix winding and close holes.
+
+    Holes are filled by trimesh (single triangles and quads), then by PyMeshLab's hole closing (any
+    size); edges shared by more than two faces are not repaired.
 
     Returns
     -------
@@ -56,10 +59,15 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
     """
     import trimesh
 
+    from sandgen.geometry.meshing import close_holes
+
     mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
     if not mesh.is_watertight:
         trimesh.repair.fix_winding(mesh)
         trimesh.repair.fill_holes(mesh)
+    if not mesh.is_watertight:
+        mesh = trimesh.Trimesh(*close_holes(mesh.vertices, mesh.faces), process=True, validate=True)
+        trimesh.repair.fix_winding(mesh)
     if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
         per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
         raise MeshImportError(

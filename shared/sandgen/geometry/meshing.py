@@ -87,6 +87,32 @@ def ball_pivoting(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.array(mesh.vertex_matrix(), dtype=np.float64), np.array(mesh.face_matrix(), dtype=np.int64)
 
 
+def close_holes(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Fill the holes of a triangle mesh with PyMeshLab (any hole size; main-thread rule applies).
+
+    Parameters
+    ----------
+    vertices : (n, 3) float; faces : (m, 3) int.
+
+    Returns
+    -------
+    vertices, faces with added faces over the holes (closed if the mesh was a manifold with holes;
+    unchanged if PyMeshLab refuses, e.g. on non-manifold input).
+    """
+    import pymeshlab
+
+    with _PYMESHLAB_LOCK:
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(vertex_matrix=np.asarray(vertices, dtype=np.float64),
+                                   face_matrix=np.asarray(faces, dtype=np.int32)))
+        try:
+            ms.meshing_close_holes(maxholesize=max(30, len(faces)), selfintersection=False)
+        except pymeshlab.PyMeshLabException:
+            pass
+        mesh = ms.current_mesh()
+        return np.array(mesh.vertex_matrix(), dtype=np.float64), np.array(mesh.face_matrix(), dtype=np.int64)
+
+
 def radial_triangulation(points: np.ndarray, centre: np.ndarray) -> np.ndarray | None:
     """Faces of the closed star-shaped surface through all points, seen from ``centre``.
 

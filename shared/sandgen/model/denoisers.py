@@ -155,6 +155,10 @@ class VectorDenoiser(nn.Module):
     """A residual MLP over the 784 latent channels (no image prior: the 28 x 28 "pixels" are
     unrelated max-pooled channels).
 
+    The noise estimate is eps = g(t) * x + F(x, t): a per-channel, time-dependent gain on the input
+    (zero at the start) plus the MLP. Channels in which the grains hardly vary need eps ~ x /
+    sqrt(1 - alpha_bar_t), which the gain gives directly instead of through a hidden width below 784.
+
     Parameters
     ----------
     dim : latent size (784); hidden : width; blocks : residual blocks; time_dim : 128.
@@ -168,8 +172,10 @@ class VectorDenoiser(nn.Module):
         self.inp = nn.Linear(dim, hidden)
         self.blocks = nn.ModuleList([MLPBlock(hidden, time_dim) for _ in range(blocks)])
         self.out = nn.Sequential(nn.LayerNorm(hidden), nn.SiLU(), nn.Linear(hidden, 2 * dim))
-        nn.init.zeros_(self.out[-1].weight)
-        nn.init.zeros_(self.out[-1].bias)
+        self.gain = nn.Linear(time_dim, dim)
+        for layer in (self.out[-1], self.gain):
+            nn.init.zeros_(layer.weight)
+            nn.init.zeros_(layer.bias)
 
     def forward(self, x: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(B, 784), (B,) -> eps (B, 784), v (B, 784)."""
@@ -178,7 +184,7 @@ class VectorDenoiser(nn.Module):
         for block in self.blocks:
             h = block(h, emb)
         out = self.out(h)
-        return out[:, : self.dim], out[:, self.dim :]
+        return out[:, : self.dim] + self.gain(emb) * x, out[:, self.dim :]
 
 
 def build_denoiser(config: dict) -> nn.Module:
