@@ -151,3 +151,24 @@ def test_deposition_task_runs_the_job(settings, monkeypatch):
         aid = a.id
     assert deposit_assembly.run(aid) == "failed"
     assert deposit_assembly.run("missing-id") is None
+
+
+def test_running_assembly_is_left_to_its_worker_until_stale(settings):
+    from datetime import timedelta
+
+    from sandgen.assembly.job import MAX_ATTEMPTS, STALE_RUNNING_S, run_assembly
+    from sandgen.catalog.db import session_scope
+    from sandgen.catalog.models import Assembly, utcnow
+
+    with session_scope(settings) as s:
+        busy = Assembly(status="running", attempts=1, params={"source": "reference"}, updated_at=utcnow())
+        lost = Assembly(status="running", attempts=MAX_ATTEMPTS, params={"source": "reference"},
+                        updated_at=utcnow() - timedelta(seconds=STALE_RUNNING_S + 60))
+        s.add_all([busy, lost])
+        s.flush()
+        busy_id, lost_id = busy.id, lost.id
+    assert run_assembly(busy_id, settings) == "running"
+    assert run_assembly(lost_id, settings) == "failed"
+    with session_scope(settings) as s:
+        assert "gave up after" in s.get(Assembly, lost_id).error
+        assert s.get(Assembly, busy_id).attempts == 1

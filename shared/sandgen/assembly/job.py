@@ -25,6 +25,7 @@ log = logging.getLogger(__name__)
 
 MAX_GENERATION_ROUNDS = 3  # generation jobs one assembly may ask for before it gives up
 MAX_ATTEMPTS = 3  # runs of one assembly (a worker killed mid-pour leaves it running)
+STALE_RUNNING_S = 1800.0  # a running assembly not updated for this long was lost with its worker
 
 
 def filters_from_params(params: dict) -> Filters:
@@ -112,6 +113,17 @@ def bundle_path(settings, assembly_id: str) -> Path:
     return Path(settings.bundles_dir) / f"{assembly_id}.zip"
 
 
+def _age_s(when) -> float:
+    """Seconds since a catalog timestamp (SQLite returns naive UTC, PostgreSQL aware)."""
+    from datetime import datetime, timezone
+
+    if when is None:
+        return float("inf")
+    if when.tzinfo is None:
+        when = when.replace(tzinfo=timezone.utc)
+    return (datetime.now(timezone.utc) - when).total_seconds()
+
+
 def _prepare(s, settings, assembly_id: str) -> dict:
     """First step of a run, in one transaction: validate, check the grains, mark running or waiting.
 
@@ -129,6 +141,8 @@ def _prepare(s, settings, assembly_id: str) -> dict:
         a.status, a.error, a.updated_at = "failed", reason[:4000], utcnow()
         return {"status": "failed"}
 
+    if a.status == "running" and _age_s(a.updated_at) < STALE_RUNNING_S:
+        return {"status": "running", "busy": True}  # another worker pours it (e.g. a redelivered task)
     params = dict(a.params or {})
     if a.attempts >= MAX_ATTEMPTS:
         return fail(f"gave up after {a.attempts} attempts (worker lost mid-pour?)")
@@ -186,7 +200,7 @@ def run_assembly(assembly_id: str, settings) -> str:
         from services.worker.dispatch import dispatcher_for
 
         dispatcher_for(settings).submit_generation(step["job_id"])
-    if step["status"] != "running":
+    if step["status"] != "running" or step.get("busy"):
         return step["status"]
     params, filters, container = step["params"], step["filters"], step["container"]
     seed = int(params.get("seed", 0))
