@@ -1,0 +1,108 @@
+"""Generation survives a worker killed with SIGKILL, a Redis restart and a lost PostgreSQL: every job
+ends with exactly its N grains, none duplicated, none lost, no batch half-written."""
+
+import time
+
+import httpx
+import pytest
+
+from conftest import audit, job_row, kill_group, post_job, wait_for
+from sandgen.security.reliability import record
+
+N = 96  # 12 batches of 8
+pytestmark = [pytest.mark.faults, pytest.mark.timeout(300)]
+
+
+def _batches_done(cluster, job_id, at_least):
+    return lambda: job_row(cluster, job_id).batches_done >= at_least
+
+
+def _finished(cluster, job_id):
+    return lambda: job_row(cluster, job_id).status in ("done", "failed")
+
+
+def _check_and_record(cluster, job_id, name, t0, **detail):
+    row = job_row(cluster, job_id)
+    found = audit(cluster, job_id)
+    survived = (row.status == "done" and found["found"] == found["expected"] and found["duplicated"] == 0
+                and not found["inconsistent_batches"])
+    record("fault", name=name, survived=survived, grains_expected=found["expected"], grains_found=found["found"],
+           grains_duplicated=found["duplicated"], seconds=round(time.monotonic() - t0, 1), detail=detail)
+    assert row.status == "done", (row.status, row.error)
+    assert found == {"expected": N, "found": N, "duplicated": 0, "inconsistent_batches": []}
+    assert row.n_done == N
+
+
+def test_worker_sigkilled_mid_job_then_replaced(cluster):
+    api = cluster.api()
+    first = cluster.worker("first")
+    try:
+        t0 = time.monotonic()
+        job_id = post_job(api.url, cluster.headers(), N, seed=1)
+        wait_for(_batches_done(cluster, job_id, 2), 120, "two batches done")
+        running = cluster.sql("SELECT count(*) FROM job_batches WHERE job_id = :id AND status = 'running'",
+                              id=job_id)[0][0]
+        kill_group(first)
+        row = job_row(cluster, job_id)
+        assert row.status == "running" and row.batches_done < row.n_batches
+        second = cluster.worker("second")
+        try:
+            wait_for(_finished(cluster, job_id), 180, "the job to finish on the new worker")
+        finally:
+            second.stop()
+        _check_and_record(cluster, job_id, "worker_sigkill", t0, batches_done_at_kill=row.batches_done,
+                          running_at_kill=running)
+    finally:
+        first.stop()
+        api.stop()
+
+
+def test_redis_restarted_mid_job(cluster):
+    api = cluster.api()
+    worker = cluster.worker("redis")
+    try:
+        t0 = time.monotonic()
+        job_id = post_job(api.url, cluster.headers(), N, seed=2)
+        wait_for(_batches_done(cluster, job_id, 2), 120, "two batches done")
+        before = job_row(cluster, job_id).batches_done
+        cluster.redis.restart()  # every queued message is gone
+        wait_for(_finished(cluster, job_id), 180, "the job to finish after the restart")
+        assert worker.alive()
+        _check_and_record(cluster, job_id, "redis_restart", t0, batches_done_at_restart=before)
+    finally:
+        worker.stop()
+        api.stop()
+
+
+def test_postgres_unreachable_then_back(cluster):
+    api = cluster.api()
+    worker = cluster.worker("pg")
+    try:
+        t0 = time.monotonic()
+        job_id = post_job(api.url, cluster.headers(), N, seed=3)
+        wait_for(_batches_done(cluster, job_id, 1), 120, "a batch done")
+        cluster.proxy.cut()
+        try:
+            started = time.monotonic()
+            ready = httpx.get(f"{api.url}/readyz", timeout=30)
+            assert ready.status_code == 503 and ready.json()["checks"]["database"] != "ok"
+            assert ready.json()["checks"]["broker"] == "ok"
+            listing = httpx.get(f"{api.url}/grains", timeout=30)
+            job = httpx.get(f"{api.url}/jobs/{job_id}", timeout=30)
+            new = httpx.post(f"{api.url}/grains:generate", json={"n": 8}, headers=cluster.headers(), timeout=30)
+            assert [listing.status_code, job.status_code, new.status_code] == [503, 503, 503]
+            assert listing.headers["Retry-After"] and "database is unavailable" in listing.json()["detail"]
+            answered_s = time.monotonic() - started
+            assert answered_s < 20  # four requests, each refused fast: no hang
+            time.sleep(4)  # the worker meets the outage on its batches
+        finally:
+            cluster.proxy.restore()
+        wait_for(_finished(cluster, job_id), 180, "the job to finish once the database is back")
+        assert httpx.get(f"{api.url}/readyz", timeout=30).status_code == 200
+        jobs = cluster.sql("SELECT count(*) FROM jobs")[0][0]
+        _check_and_record(cluster, job_id, "postgres_unreachable", t0, refused_requests_s=round(answered_s, 2),
+                          jobs_in_catalog=jobs)
+        record("bad_input", name="requests_during_db_outage", tried=4, refused=4)
+    finally:
+        worker.stop()
+        api.stop()
