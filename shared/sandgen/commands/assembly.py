@@ -120,7 +120,7 @@ def assemble(
 def bench_assembly(
     reference: Optional[Path] = typer.Option(None, "--reference",
                                              help="Grain folder to draw from (default: synthesise one)."),
-    synth_n: int = typer.Option(50000, "--synth-n", help="Grains to synthesise when no --reference is given."),
+    synth_n: int = typer.Option(40000, "--synth-n", help="Grains to synthesise when no --reference is given."),
     small: int = typer.Option(250, "--small", help="Grains of the first pour (random reference grains)."),
     large: int = typer.Option(1600, "--large", help="Grains of the range-A pour (D in [0.1225, 0.14] mm)."),
     skip_large: bool = typer.Option(False, "--skip-large", help="Only the small pour."),
