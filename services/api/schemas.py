@@ -71,7 +71,7 @@ class GrainOut(BaseModel):
     batch_index: int
     sample_index: int
     seed: int
-    D: float = Field(description="Grain size, mm.")
+    D_mm: float = Field(description="Grain size D, mm (the key carries the unit; `D` would collide in generated clients).")
     C: float = Field(description="Compactness f3/f1.")
     F: float = Field(description="Flatness (f1-f2)/f1.")
     E: float = Field(description="Elongation (f2-f3)/f1.")

@@ -33,8 +33,8 @@ def test_region_query_returns_exactly_the_matching_grains(client, api_catalog):
     items = _all(client, {"d_min": 0.12, "d_max": 0.4, "cfe": "0.35:0.8,:0.45,0.05:"})
     keep = _keep(m, (0.12, 0.4), (0.35, 0.8), (None, 0.45), (0.05, None))
     assert 0 < len(items) == keep.sum() < len(m)
-    np.testing.assert_allclose(sorted(g["D"] for g in items), np.sort(m[keep, 0]))
-    assert [g["D"] for g in items] == sorted(g["D"] for g in items)
+    np.testing.assert_allclose(sorted(g["D_mm"] for g in items), np.sort(m[keep, 0]))
+    assert [g["D_mm"] for g in items] == sorted(g["D_mm"] for g in items)
     same = _all(client, {"d_min": 0.12, "d_max": 0.4, "c_min": 0.35, "c_max": 0.8, "f_max": 0.45, "e_min": 0.05})
     assert [g["id"] for g in same] == [g["id"] for g in items]
 
@@ -43,7 +43,7 @@ def test_descending_order_and_job_filter(client, api_catalog):
     _, job_id, m = api_catalog
     items = _all(client, {"order": "desc", "job": job_id})
     assert len(items) == len(m)
-    assert [g["D"] for g in items] == sorted((g["D"] for g in items), reverse=True)
+    assert [g["D_mm"] for g in items] == sorted((g["D_mm"] for g in items), reverse=True)
     assert client.get("/grains", params={"job": "other"}).json() == {"items": [], "next_cursor": None}
 
 
@@ -53,7 +53,7 @@ def test_csv_listing(client, api_catalog):
     assert r.headers["content-type"].startswith("text/csv")
     rows = list(csv.DictReader(io.StringIO(r.text)))
     assert len(rows) == _keep(m, (None, 0.2)).sum()
-    assert {"id", "D", "C", "F", "E", "volume", "area"} <= set(rows[0])
+    assert {"id", "D_mm", "C", "F", "E", "volume", "area"} <= set(rows[0])
     assert "x-next-cursor" not in r.headers
     paged = client.get("/grains", params={"format": "csv", "limit": 5})
     assert len(list(csv.DictReader(io.StringIO(paged.text)))) == 5 and paged.headers["x-next-cursor"]
@@ -66,8 +66,8 @@ def test_mesh_downloads_load_with_the_catalogued_measures(client, fmt):
     assert r.status_code == 200
     mesh = trimesh.load(io.BytesIO(r.content), file_type=fmt, process=fmt == "stl", force="mesh")
     m = grain_metrics(np.asarray(mesh.vertices), np.asarray(mesh.faces))
-    for key in "DCFE":
-        assert m[key] == pytest.approx(grain[key], abs=1e-5), key
+    for key, api_key in zip("DCFE", ("D_mm", "C", "F", "E")):
+        assert m[key] == pytest.approx(grain[api_key], abs=1e-5), key
 
 
 def test_one_grain(client):

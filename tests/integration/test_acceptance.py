@@ -83,7 +83,7 @@ def test_generate_query_download_and_stats(deployment, tmp_path):
     assert 0 < len(expected) < N
     assert len(got) == len({g.id for g in got}) == len(expected)
     assert {g.id for g in got} == expected
-    assert [g.d for g in got] == sorted(g.d for g in got)
+    assert [g.d_mm for g in got] == sorted(g.d_mm for g in got)
 
     # Meshes download and measure as catalogued.
     for grain, fmt in zip(got[:3], ("stl", "ply", "obj")):
@@ -91,7 +91,7 @@ def test_generate_query_download_and_stats(deployment, tmp_path):
         assert r.status_code == 200
         mesh = trimesh.load(io.BytesIO(r.content), file_type=fmt, process=fmt == "stl", force="mesh")
         measured = grain_metrics(np.asarray(mesh.vertices), np.asarray(mesh.faces))
-        np.testing.assert_allclose([measured[k] for k in "DCFE"], [grain.d, grain.c, grain.f, grain.e], atol=1e-5)
+        np.testing.assert_allclose([measured[k] for k in "DCFE"], [grain.d_mm, grain.c, grain.f, grain.e], atol=1e-5)
 
     # GET /stats equals `sandgen stats` on the same grains exported to a grain folder.
     api_stats = get_stats.sync(client=client, job=job.id).to_dict()

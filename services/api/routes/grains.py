@@ -20,7 +20,7 @@ from services.api.security import GenerateKey, claim_grains
 
 router = APIRouter(tags=["grains"])
 
-CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D", "C", "F", "E",
+CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D_mm", "C", "F", "E",
                "volume", "area", "watertight", "n_vertices", "created_at")
 
 
@@ -28,7 +28,7 @@ def grain_out(row, request: Request) -> GrainOut:
     """A catalog row (Grain or listing row) as the API's grain."""
     return GrainOut(
         id=row.id, model_version=row.model_version, job_id=row.job_id, batch_index=row.batch_index,
-        sample_index=row.sample_index, seed=row.seed, D=row.d, C=row.c, F=row.f, E=row.e,
+        sample_index=row.sample_index, seed=row.seed, D_mm=row.d, C=row.c, F=row.f, E=row.e,
         volume=row.volume, area=row.area, watertight=row.watertight, n_vertices=row.n_vertices,
         created_at=row.created_at, mesh_url=str(request.url_for("grain_mesh", grain_id=row.id)),
     )

@@ -26,7 +26,7 @@ class GrainOut:
 
         Attributes:
             c (float): Compactness f3/f1.
-            d (float): Grain size, mm.
+            d_mm (float): Grain size D, mm (the key carries the unit; `D` would collide in generated clients).
             e (float): Elongation (f2-f3)/f1.
             f (float): Flatness (f1-f2)/f1.
             area (float): mm^2
@@ -44,7 +44,7 @@ class GrainOut:
      """
 
     c: float
-    d: float
+    d_mm: float
     e: float
     f: float
     area: float
@@ -68,7 +68,7 @@ class GrainOut:
     def to_dict(self) -> dict[str, Any]:
         c = self.c
 
-        d = self.d
+        d_mm = self.d_mm
 
         e = self.e
 
@@ -104,7 +104,7 @@ class GrainOut:
         field_dict.update(self.additional_properties)
         field_dict.update({
             "C": c,
-            "D": d,
+            "D_mm": d_mm,
             "E": e,
             "F": f,
             "area": area,
@@ -130,7 +130,7 @@ class GrainOut:
         d = dict(src_dict)
         c = d.pop("C")
 
-        d = d.pop("D")
+        d_mm = d.pop("D_mm")
 
         e = d.pop("E")
 
@@ -171,7 +171,7 @@ class GrainOut:
 
         grain_out = cls(
             c=c,
-            d=d,
+            d_mm=d_mm,
             e=e,
             f=f,
             area=area,
