@@ -172,3 +172,13 @@ def test_running_assembly_is_left_to_its_worker_until_stale(settings):
     with session_scope(settings) as s:
         assert "gave up after" in s.get(Assembly, lost_id).error
         assert s.get(Assembly, busy_id).attempts == 1
+
+
+def test_missing_grains_without_a_model_fail_clearly(client, settings, tmp_path):
+    from sandgen.assembly.job import run_assembly
+    from sandgen.config import Settings
+
+    no_model = Settings(**{**settings.model_dump(), "sandgen_model_dir": tmp_path / "absent"})
+    aid = client.post("/assemblies", json={"size": {"d_min": 0.2, "d_max": 0.3}}).json()["id"]
+    assert run_assembly(aid, no_model) == "failed"
+    assert "no grains can be generated" in client.get(f"/assemblies/{aid}").json()["error"]

@@ -170,7 +170,11 @@ def _prepare(s, settings, assembly_id: str) -> dict:
             if rounds >= MAX_GENERATION_ROUNDS:
                 return fail(f"only {len(ids)} catalog grains match the filters after {rounds} generation "
                             f"rounds; about {needed} are needed")
-            job_id, n = request_grains(s, settings, a, needed - len(ids), filters)
+            try:
+                job_id, n = request_grains(s, settings, a, needed - len(ids), filters)
+            except ValueError as exc:  # no model to generate with
+                return fail(f"only {len(ids)} catalog grains match the filters (about {needed} needed) "
+                            f"and no grains can be generated: {exc}")
             a.generation_job_id = job_id
             a.params = {**params, "generation_rounds": rounds + 1}
             a.status, a.progress, a.updated_at = "waiting_for_grains", 0.0, utcnow()
