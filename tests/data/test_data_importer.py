@@ -29,6 +29,10 @@ def source(tmp_path):
     cup.update_faces(cup.face_normals[:, 2] < 0.5)  # a sphere with a large cap cut away
     cup.remove_unreferenced_vertices()
     cup.export(src / "open.stl")
+    sheet = trimesh.creation.box([1.0, 1.0, 1.0])  # one face of a box: closing it encloses nothing
+    sheet.update_faces(sheet.face_normals[:, 2] > 0.5)
+    sheet.remove_unreferenced_vertices()
+    sheet.export(src / "sheet.stl")
     fin = trimesh.creation.box([1.0, 1.0, 1.0])  # a closed box with a fin: an edge of three faces
     fv = np.vstack([fin.vertices, [[2.0, 2.0, 0.5]]])
     e = fin.edges_unique[0]
@@ -43,19 +47,19 @@ def source(tmp_path):
 
 def test_import_good_and_broken_files(source, tmp_path):
     report = import_folder(source, tmp_path / "out", unit="um")
-    assert sorted(report.imported) == ["box", "capsule", "ellipsoid_grain"]
+    assert sorted(report.imported) == ["box", "capsule", "ellipsoid_grain", "open"]
     reasons = {e["file"].split("/")[-1]: e["reason"] for e in report.errors}
-    assert set(reasons) == {"empty.stl", "junk.ply", "notes.obj", "nan.obj", "open.stl", "fin.obj", "ring.ply"}
+    assert set(reasons) == {"empty.stl", "junk.ply", "notes.obj", "nan.obj", "sheet.stl", "fin.obj", "ring.ply"}
     assert "edges shared by more than two faces" in reasons["fin.obj"]
     assert "rays from the centroid missed" in reasons["ring.ply"]
     assert reasons["empty.stl"] == "empty file"
     assert "NaN" in reasons["nan.obj"]
-    assert "not a closed manifold" in reasons["open.stl"]
+    assert reasons["sheet.stl"] == "mesh encloses no volume"
     assert "no triangles" in reasons["notes.obj"] and "PLY" in reasons["junk.ply"]
     assert report.ignored == 1
 
     folder = read_grain_folder(tmp_path / "out")
-    assert folder.meta["kind"] == "imported" and folder.meta["count"] == 3
+    assert folder.meta["kind"] == "imported" and folder.meta["count"] == 4
     faces = sphere_template(600).faces
     rows = {r["name"]: r for r in folder.manifest}
     for name, (v, f) in zip(folder.names, folder.meshes):
@@ -73,6 +77,9 @@ def test_import_good_and_broken_files(source, tmp_path):
     box = rows["box"]
     assert box["volume_before"] == pytest.approx(0.1 * 0.2 * 0.3)
     assert rows["capsule"]["source"] == "capsule.ply" and box["source"] == "nested/box.obj"
+    # The sphere with its cap cut away was closed (flat lid) before resampling, and says so.
+    assert rows["open"]["holes_closed"] is True and box["holes_closed"] is False
+    assert rows["open"]["volume_before"] < 0.95 * 4 / 3 * np.pi * 0.1**3
 
 
 def test_resampling_a_star_shaped_mesh_is_exact_at_its_vertices():

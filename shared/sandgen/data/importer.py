@@ -43,7 +43,7 @@ class ImportReport:
                 "errors": self.errors}
 
 
-def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
     """Weld duplicate vertices, drop degenerate faces, fix winding and close holes.
 
     Holes are filled by trimesh (single triangles and quads), then by PyMeshLab's hole closing (any
@@ -51,7 +51,7 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
 
     Returns
     -------
-    vertices, faces of a watertight mesh with outward faces.
+    vertices, faces of a watertight mesh with outward faces; whether holes had to be closed.
 
     Raises
     ------
@@ -61,24 +61,26 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
 
     from sandgen.geometry.meshing import close_holes
 
-    mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
-    if not mesh.is_watertight:
-        trimesh.repair.fix_winding(mesh)
-        trimesh.repair.fill_holes(mesh)
-    if not mesh.is_watertight:
-        mesh = trimesh.Trimesh(*close_holes(mesh.vertices, mesh.faces), process=True, validate=True)
-        trimesh.repair.fix_winding(mesh)
-    if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
-        per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
-        raise MeshImportError(
-            f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
-            f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
-        )
-    if mesh.volume < 0:
-        mesh.invert()
-    if not mesh.volume > 0:
-        raise MeshImportError("mesh encloses no volume")
-    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+    with np.errstate(all="ignore"):  # trimesh divides by zero volumes of flat meshes
+        mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
+        repaired = not mesh.is_watertight
+        if repaired:
+            trimesh.repair.fix_winding(mesh)
+            trimesh.repair.fill_holes(mesh)
+        if not mesh.is_watertight:
+            mesh = trimesh.Trimesh(*close_holes(mesh.vertices, mesh.faces), process=True, validate=True)
+            trimesh.repair.fix_winding(mesh)
+        if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
+            per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
+            raise MeshImportError(
+                f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
+                f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
+            )
+        if mesh.volume < 0:
+            mesh.invert()
+        if not mesh.volume > 0:
+            raise MeshImportError("mesh encloses no volume")
+    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), repaired
 
 
 def volume_centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -158,7 +160,7 @@ def resample_star(vertices: np.ndarray, faces: np.ndarray, n: int = 600) -> np.n
     return radius[:, None] * u
 
 
-def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, dict]:
+def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, dict, bool]:
     """One file to the template form.
 
     Parameters
@@ -167,7 +169,8 @@ def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, 
 
     Returns
     -------
-    (n, 3) vertices in mm, metrics of the original mesh (mm).
+    (n, 3) vertices in mm, metrics of the original mesh (mm, after closing its holes), and
+    whether holes had to be closed.
 
     Raises
     ------
@@ -175,9 +178,9 @@ def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, 
     """
     v, f = read_mesh(path)
     v = v * scale_mm
-    v, f = close_mesh(v, f)
+    v, f, repaired = close_mesh(v, f)
     before = grain_metrics(v, f)
-    return resample_star(v, f, n), before
+    return resample_star(v, f, n), before, repaired
 
 
 def _safe_name(stem: str, taken: set[str]) -> str:
@@ -221,10 +224,10 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
     meshes_in = [p for p in files if p.suffix.lower().lstrip(".") in FORMATS]
     report = ImportReport(ignored=len(files) - len(meshes_in))
     template = sphere_template(600)
-    names, meshes, before, sources, taken = [], [], [], [], set()
+    names, meshes, before, repairs, sources, taken = [], [], [], [], [], set()
     for path in tqdm(meshes_in, desc="import", unit="mesh", disable=not progress):
         try:
-            verts, m = import_mesh(path, scale)
+            verts, m, repaired = import_mesh(path, scale)
         except (MeshReadError, MeshImportError) as exc:
             report.errors.append({"file": str(path), "reason": str(exc)})
             continue
@@ -234,9 +237,11 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
         names.append(_safe_name(path.stem, taken))
         meshes.append((verts, np.array(template.faces)))
         before.append(m)
+        repairs.append(repaired)
         sources.append(str(path.relative_to(src)) if src.is_dir() else path.name)
     if names:
         extra = {f"{k}_before": [m[k] for m in before] for k in BEFORE_KEYS}
+        extra["holes_closed"] = repairs
         extra["source"] = sources
         meta = {"kind": "imported", "source": str(src), "source_unit": unit, "scale_mm_per_unit": scale,
                 "resampling": "star-shaped ray casting of the 600-direction template from the volume centroid"}
