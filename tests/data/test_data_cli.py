@@ -36,9 +36,14 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     assert (out / "grains" / "grain_00007.ply").read_bytes() == (again / "grains" / "grain_00007.ply").read_bytes()
 
 
-def test_stats_of_a_missing_folder_is_a_clear_error(tmp_path):
+def test_stats_of_a_missing_or_broken_folder_is_a_clear_error(tmp_path):
     result = runner.invoke(app, ["stats", str(tmp_path / "nope")])
     assert result.exit_code == 2 and "not a grain folder" in result.output
+    _json(runner.invoke(app, ["synth", "--n", "3", "--seed", "0", "--out", str(tmp_path / "s"), "--json"]))
+    manifest = tmp_path / "s" / "manifest.csv"
+    manifest.write_text(manifest.read_text().replace(",0.", ",x0.", 1))  # first D is no number
+    result = runner.invoke(app, ["stats", str(tmp_path / "s")])
+    assert result.exit_code == 2 and "not a valid manifest" in result.output
 
 
 def test_metrics_command(tmp_path):

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import List, Optional
 
-import numpy as np
 import typer
 
 from sandgen.cliutil import emit, fail, progress_enabled
@@ -60,7 +59,10 @@ def stats(
     if not rows:
         fail(f"{directory} holds no grains")
     d_range = (d_min, d_max) if d_min is not None else None
-    result = summary(*([r[k] for r in rows] for k in "DCFE"), d_range=d_range)
+    try:
+        result = summary(*([r[k] for r in rows] for k in "DCFE"), d_range=d_range)
+    except (KeyError, TypeError, ValueError) as exc:
+        fail(f"{directory}/manifest.csv is not a valid manifest ({type(exc).__name__}: {exc})")
     text = f"{result['count']} grains\nsize   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}"
     if d_range:
         text += f"\noutside [{d_min}, {d_max}] mm: {result['size']['out_of_range']} ({result['size']['out_of_range_pct']:.2f} %)"
@@ -124,6 +126,7 @@ def bench_geometry(
     import time
     from collections import Counter
 
+    import numpy as np
     from tqdm import tqdm
 
     from sandgen.data.synth import synth_grains
