@@ -123,6 +123,7 @@ def bench_geometry(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Grains per second of synth, metrics and meshing over n synthetic grains, and meshing outcome rates."""
+    import os
     import time
     from collections import Counter
 
@@ -161,6 +162,7 @@ def bench_geometry(
 
     result = {
         "n": n,
+        "machine": {"cpus": os.cpu_count(), "load_avg_1min": round(os.getloadavg()[0], 2)},
         "synth": rate(t_synth),
         "metrics": rate(t_metrics),
         "min_sphere": rate(t_sphere),
