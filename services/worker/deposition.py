@@ -7,6 +7,7 @@ the task (sandgen.assembly.deposition), so a crash or hang fails the assembly wi
 from __future__ import annotations
 
 from sandgen.config import Settings
+
 from services.worker.celery_app import app
 
 

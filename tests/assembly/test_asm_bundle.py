@@ -7,8 +7,12 @@ import zipfile
 import numpy as np
 import pytest
 import trimesh
-
-from sandgen.assembly.bundle import container_mesh, grains_csv, safe_member, write_bundle
+from sandgen.assembly.bundle import (
+    container_mesh,
+    grains_csv,
+    safe_member,
+    write_bundle,
+)
 from sandgen.geometry.io import read_mesh
 
 

@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 import trimesh
-
 from sandgen.assembly import metrics as am
 
 

@@ -9,7 +9,6 @@ import zipfile
 
 import numpy as np
 import pytest
-
 from sandgen.assembly.deposition import Container, DepositionError, PourParams, run_pour
 from sandgen.assembly.metrics import MAX_INTERPENETRATION_D
 from sandgen.assembly.pipeline import build_assembly
@@ -17,7 +16,7 @@ from sandgen.assembly.selection import PoolGrain
 from sandgen.geometry.io import read_mesh
 
 SMALL = Container(diameter_mm=1.0, height_mm=0.6)
-LOW_DROP = dict(drop_mm=(1.2, 2.4))
+LOW_DROP = {"drop_mm": (1.2, 2.4)}
 
 
 def pool_of(meshes):
@@ -34,7 +33,7 @@ def poured(make_grains, tmp_path_factory):
 
 
 def test_pour_fills_the_container_and_passes_its_checks(poured):
-    m, out, events = poured
+    m, _, events = poured
     assert m["grains"] >= 10
     assert m["pour"]["fill_level_mm"] >= SMALL.height_mm
     assert 0.2 < m["porosity"] < 0.8 and 0.0 < m["porosity_central"] < 0.8
@@ -68,7 +67,7 @@ def test_bundle_grains_lie_inside_the_container(poured, tmp_path):
 def test_grains_csv_transforms_reproduce_the_world_meshes(poured, make_grains, tmp_path):
     from sandgen.assembly.metrics import centroid, world_vertices
 
-    m, out, _ = poured
+    _, out, _ = poured
     source = {f"e{i}": mesh for i, mesh in enumerate(make_grains(70, 0.3, seed=1))}
     with zipfile.ZipFile(out) as z:
         import csv
@@ -82,7 +81,7 @@ def test_grains_csv_transforms_reproduce_the_world_meshes(poured, make_grains, t
         z.extract("grains/grain_0000.stl", tmp_path)
     got, _ = read_mesh(tmp_path / "grains" / "grain_0000.stl")
     assert got.shape == expected.shape
-    order = lambda a: a[np.lexsort(np.round(a, 5).T)]  # noqa: E731 (STL welding reorders vertices)
+    order = lambda a: a[np.lexsort(np.round(a, 5).T)]
     assert np.abs(order(got) - order(expected)).max() < 1e-5  # float32 STL
 
 

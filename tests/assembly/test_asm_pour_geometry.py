@@ -4,9 +4,18 @@ import math
 
 import numpy as np
 import pytest
-
-from sandgen.assembly.blender_pour import PourFailure, container_pieces, drop_positions, fill_level
-from sandgen.assembly.deposition import Container, PourParams, collision_hull, scene_params
+from sandgen.assembly.blender_pour import (
+    PourFailure,
+    container_pieces,
+    drop_positions,
+    fill_level,
+)
+from sandgen.assembly.deposition import (
+    Container,
+    PourParams,
+    collision_hull,
+    scene_params,
+)
 from sandgen.assembly.metrics import Hull
 
 
@@ -58,7 +67,7 @@ def test_collision_hull_and_its_margin_cover_the_grain():
     import trimesh
 
     v = np.asarray(trimesh.creation.icosphere(subdivisions=4).vertices) * [1.0, 0.7, 0.5]
-    hv, hf, margin = collision_hull(v, 64)
+    hv, _, margin = collision_hull(v, 64)
     assert len(hv) <= 64
     assert 0.0 < margin < 0.1
     assert Hull(hv).signed_distance(v).max() == pytest.approx(margin)

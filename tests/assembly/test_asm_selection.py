@@ -2,8 +2,13 @@
 
 import numpy as np
 import pytest
-
-from sandgen.assembly.selection import Filters, choose, expected_count, pool_size, reference_pool
+from sandgen.assembly.selection import (
+    Filters,
+    choose,
+    expected_count,
+    pool_size,
+    reference_pool,
+)
 
 
 def test_filters_mask_bounds_inclusive():
@@ -14,8 +19,8 @@ def test_filters_mask_bounds_inclusive():
     assert Filters().mask(D, C, C, C).all()
 
 
-@pytest.mark.parametrize("kwargs", [dict(d_min=0.3, d_max=0.2), dict(d_min=-1.0), dict(c=(0.6, 0.5)),
-                                    dict(e=(0.1, 1.5)), dict(d_max=float("nan"))])
+@pytest.mark.parametrize("kwargs", [{"d_min": 0.3, "d_max": 0.2}, {"d_min": -1.0}, {"c": (0.6, 0.5)},
+                                    {"e": (0.1, 1.5)}, {"d_max": float("nan")}])
 def test_filters_reject_bad_ranges(kwargs):
     with pytest.raises(ValueError):
         Filters(**kwargs)

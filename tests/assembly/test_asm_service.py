@@ -139,6 +139,7 @@ def test_unknown_assembly_is_404(client):
 def test_deposition_task_runs_the_job(settings, monkeypatch):
     from sandgen.catalog.db import session_scope
     from sandgen.catalog.models import Assembly
+
     from services.worker.deposition import deposit_assembly
 
     monkeypatch.setenv("SANDGEN_DATA_DIR", str(settings.sandgen_data_dir))

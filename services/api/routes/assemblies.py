@@ -6,8 +6,8 @@ from pathlib import Path
 
 from fastapi import APIRouter, Request, Response
 from fastapi.responses import FileResponse, JSONResponse
-
 from sandgen.catalog.models import Assembly
+
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
 from services.api.deps import DispatcherDep, SessionDep
 from services.api.security import AssembleKey

@@ -340,7 +340,7 @@ def pour(data, params: dict, progress=None) -> dict:
     quat = np.zeros((0, 4))
     level = 0.0
     waves = []
-    next_wave = max(1, int(round(float(params["first_wave_fraction"]) * expected)))
+    next_wave = max(1, round(float(params["first_wave_fraction"]) * expected))
     for wave in range(int(params["max_waves"])):
         start = len(used)
         if start >= n_pool:
@@ -374,7 +374,7 @@ def pour(data, params: dict, progress=None) -> dict:
         # Correct the count from what the pour has shown: grains per mm of fill so far.
         # A few percent over, so that the last waves are not many small ones (each costs a fall and
         # a settling of the whole packing); grains above the container are struck off afterwards.
-        needed = int(math.ceil(len(used) * target / max(level, 1e-9) * 1.05)) - len(used)
+        needed = math.ceil(len(used) * target / max(level, 1e-9) * 1.05) - len(used)
         next_wave = max(int(params["min_wave"]), needed)
     else:
         raise PourFailure(f"container not filled after {params['max_waves']} waves "

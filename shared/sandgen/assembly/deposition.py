@@ -13,9 +13,9 @@ import subprocess
 import sys
 import tempfile
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -141,7 +141,7 @@ def scene_params(container: Container, median_d: float, expected: int, p: PourPa
         wall_segments=48,
         fill_height_mm=container.height_mm,
         expected_count=int(expected),
-        min_wave=max(3, int(math.ceil(0.5 * math.pi * container.radius_mm ** 2 / median_d ** 2))),  # half a layer
+        min_wave=max(3, math.ceil(0.5 * math.pi * container.radius_mm ** 2 / median_d ** 2)),  # half a layer
         drop_mm=drop,
     )
     params.update(p.extra)

@@ -13,13 +13,14 @@ from __future__ import annotations
 import json
 import logging
 import math
+from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
 
 from sandgen.assembly.deposition import Container, DepositionError
-from sandgen.cliutil import to_json
 from sandgen.assembly.selection import Filters, PoolGrain, choose, expected_count
+from sandgen.cliutil import to_json
 
 log = logging.getLogger(__name__)
 
@@ -115,13 +116,11 @@ def bundle_path(settings, assembly_id: str) -> Path:
 
 def _age_s(when) -> float:
     """Seconds since a catalog timestamp (SQLite returns naive UTC, PostgreSQL aware)."""
-    from datetime import datetime, timezone
-
     if when is None:
         return float("inf")
     if when.tzinfo is None:
-        when = when.replace(tzinfo=timezone.utc)
-    return (datetime.now(timezone.utc) - when).total_seconds()
+        when = when.replace(tzinfo=UTC)
+    return (datetime.now(UTC) - when).total_seconds()
 
 
 def _prepare(s, settings, assembly_id: str) -> dict:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -135,7 +135,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     D, C, F, E = (np.array([gm[i][k] for i in used_kept]) for k in ("D", "C", "F", "E"))
     solid = float(sum(gm[i]["volume"] for i in used_kept))
     out.update({
-        "grains_poured": int(len(used)),
+        "grains_poured": len(used),
         "grains_struck_off": int(len(used) - len(used_kept)),
         "expected_grains": int(expected),
         "solid_volume_mm3": solid,

@@ -30,8 +30,7 @@ def section_polygons(world: list[np.ndarray], faces: list[np.ndarray], axis: str
         if len(lines) < 3:
             continue
         path = trimesh.load_path(lines[:, :, keep])
-        for p in path.polygons_full:
-            polys.append(p)
+        polys.extend(path.polygons_full)
         if not path.polygons_full:  # an open loop from a non-watertight grain: its outline
             pts = lines[:, 0, :][:, keep]
             if len(pts) >= 3:
@@ -46,7 +45,8 @@ def section_png(world: list[np.ndarray], faces: list[np.ndarray], axis: str, off
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Circle, Polygon as Patch, Rectangle
+    from matplotlib.patches import Circle, Rectangle
+    from matplotlib.patches import Polygon as Patch
 
     aspect = 1.0 if axis == "z" else min(3.0, max(0.4, 1.2 * height_mm / (2.1 * radius_mm)))
     fig, ax = plt.subplots(figsize=(5, 1.0 + 4 * aspect), dpi=120)

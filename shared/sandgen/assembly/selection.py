@@ -71,12 +71,12 @@ def expected_count(container_volume_mm3: float, mean_grain_volume_mm3: float,
     """Grains needed to fill a container: container volume x solid fraction / mean grain volume."""
     if not mean_grain_volume_mm3 > 0:
         raise ValueError("mean grain volume must be positive")
-    return max(1, int(math.ceil(container_volume_mm3 * solid_fraction / mean_grain_volume_mm3)))
+    return max(1, math.ceil(container_volume_mm3 * solid_fraction / mean_grain_volume_mm3))
 
 
 def pool_size(expected: int) -> int:
     """Size of the pool drawn for a pour expected to use `expected` grains."""
-    return int(math.ceil(expected * POOL_FACTOR)) + POOL_EXTRA
+    return math.ceil(expected * POOL_FACTOR) + POOL_EXTRA
 
 
 def choose(n_candidates: int, volumes: np.ndarray, container_volume_mm3: float, seed: int,

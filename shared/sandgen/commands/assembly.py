@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional, Tuple
 
 import typer
 
@@ -13,7 +12,7 @@ from sandgen.cliutil import emit, fail, progress_enabled
 RANGE_A = (0.1225, 0.14)
 
 
-def _range(value: Optional[Tuple[float, float]]) -> Optional[Tuple[float, float]]:
+def _range(value: tuple[float, float] | None) -> tuple[float, float] | None:
     return None if value is None or value == (None, None) else (float(value[0]), float(value[1]))
 
 
@@ -55,13 +54,13 @@ def _catalog_pool(filters, container, seed):
 
 
 def assemble(
-    d_min: Optional[float] = typer.Option(None, "--d-min", help="Smallest grain size D, mm."),
-    d_max: Optional[float] = typer.Option(None, "--d-max", help="Largest grain size D, mm."),
-    c: Optional[Tuple[float, float]] = typer.Option(None, "--c", help="Compactness range LO HI."),
-    f: Optional[Tuple[float, float]] = typer.Option(None, "--f", help="Flatness range LO HI."),
-    e: Optional[Tuple[float, float]] = typer.Option(None, "--e", help="Elongation range LO HI."),
+    d_min: float | None = typer.Option(None, "--d-min", help="Smallest grain size D, mm."),
+    d_max: float | None = typer.Option(None, "--d-max", help="Largest grain size D, mm."),
+    c: tuple[float, float] | None = typer.Option(None, "--c", help="Compactness range LO HI."),
+    f: tuple[float, float] | None = typer.Option(None, "--f", help="Flatness range LO HI."),
+    e: tuple[float, float] | None = typer.Option(None, "--e", help="Elongation range LO HI."),
     source: str = typer.Option("catalog", "--source", help="catalog | reference"),
-    reference: Optional[Path] = typer.Option(None, "--reference", help="Grain folder (with --source reference)."),
+    reference: Path | None = typer.Option(None, "--reference", help="Grain folder (with --source reference)."),
     diameter: float = typer.Option(1.4, "--diameter", help="Container inner diameter, mm."),
     height: float = typer.Option(2.5, "--height", help="Container height (fill height), mm."),
     seed: int = typer.Option(0, "--seed", help="Seed of the selection, drop positions and orientations."),
@@ -118,7 +117,7 @@ def assemble(
 
 
 def bench_assembly(
-    reference: Optional[Path] = typer.Option(None, "--reference",
+    reference: Path | None = typer.Option(None, "--reference",
                                              help="Grain folder to draw from (default: synthesise one)."),
     synth_n: int = typer.Option(40000, "--synth-n", help="Grains to synthesise when no --reference is given."),
     small: int = typer.Option(250, "--small", help="Grains of the first pour (random reference grains)."),
@@ -140,7 +139,11 @@ def bench_assembly(
 
     from sandgen.assembly.deposition import Container, DepositionError
     from sandgen.assembly.pipeline import build_assembly
-    from sandgen.assembly.selection import SOLID_FRACTION_ESTIMATE, Filters, reference_pool
+    from sandgen.assembly.selection import (
+        SOLID_FRACTION_ESTIMATE,
+        Filters,
+        reference_pool,
+    )
     from sandgen.data.folder import read_manifest
 
     tmp = None
@@ -171,7 +174,7 @@ def bench_assembly(
         height = count * float(vol[mask].mean()) / (SOLID_FRACTION_ESTIMATE * math.pi * radius ** 2)
         container = Container(diameter_mm=2 * radius, height_mm=round(height, 4))
         try:
-            pool, expected, matching = reference_pool(reference, flt, container.volume_mm3, seed)
+            pool, expected, _ = reference_pool(reference, flt, container.volume_mm3, seed)
         except ValueError as exc:
             fail(f"{name}: {exc}")
         bar, update = _wave_bar(container.height_mm, name)
