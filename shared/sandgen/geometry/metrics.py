@@ -195,8 +195,12 @@ def batch_metrics(meshes: Iterable[tuple[np.ndarray, np.ndarray]]) -> list[dict]
     """
     meshes = [(np.asarray(v, dtype=np.float64), np.asarray(f, dtype=np.int64)) for v, f in meshes]
     groups: dict[tuple, list[int]] = {}
+    keys: dict[tuple, tuple] = {}  # (id of faces array, n) -> group key: shared arrays hashed once
     for i, (v, f) in enumerate(meshes):
-        groups.setdefault((len(v), f.shape, f.tobytes()), []).append(i)
+        ident = (id(f), len(v))
+        if ident not in keys:
+            keys[ident] = (len(v), f.shape, f.tobytes())
+        groups.setdefault(keys[ident], []).append(i)
     out: list[dict | None] = [None] * len(meshes)
     for members in groups.values():
         faces = meshes[members[0]][1]
