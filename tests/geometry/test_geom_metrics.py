@@ -100,3 +100,13 @@ def test_watertight_detection():
     assert not is_watertight(flipped)  # inconsistent winding
     assert not is_watertight(np.vstack([f, f[:1]]))  # an edge shared by three faces
     assert not grain_metrics(v, f[1:])["watertight"]
+
+
+def test_bad_meshes_are_refused_with_a_reason():
+    v, f = _box(1, 1, 1)
+    for bad_v, bad_f, words in [(v, f[:0], "faces"), (v[:0], f, "vertices"), (v, f + 8, "out of range"),
+                                (np.where(v == v.max(), np.nan, v), f, "NaN")]:
+        with pytest.raises(ValueError, match=words):
+            grain_metrics(bad_v, bad_f)
+        with pytest.raises(ValueError, match=words):
+            batch_metrics([(v, f), (bad_v, bad_f)])

@@ -154,10 +154,24 @@ def grain_metrics(vertices: np.ndarray, faces: np.ndarray, watertight: bool | No
     dict with D (mm, minimum-sphere diameter of the vertices), C, F, E, volume (mm^3),
     area (mm^2), watertight (bool), n_vertices (int).
     """
-    v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
+    v, f = _checked(vertices, faces)
     tight = is_watertight(f, len(v)) if watertight is None else watertight
     return _rows(v[None], f, tight)[0]
+
+
+def _checked(vertices, faces) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (n, 3) finite float64 and faces (m >= 1, 3) int64 indexing them, or ValueError."""
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    if v.ndim != 2 or v.shape[1] != 3 or len(v) == 0:
+        raise ValueError(f"vertices must be a non-empty (n, 3) array, got shape {v.shape}")
+    if f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
+        raise ValueError(f"faces must be a non-empty (m, 3) array, got shape {f.shape}")
+    if f.min() < 0 or f.max() >= len(v):
+        raise ValueError("face indices out of range")
+    if not np.all(np.isfinite(v)):
+        raise ValueError("vertices contain NaN or infinite coordinates")
+    return v, f
 
 
 def _rows(verts: np.ndarray, faces: np.ndarray, watertight: bool) -> list[dict]:
@@ -193,7 +207,7 @@ def batch_metrics(meshes: Iterable[tuple[np.ndarray, np.ndarray]]) -> list[dict]
     -------
     list of dicts as grain_metrics, in input order.
     """
-    meshes = [(np.asarray(v, dtype=np.float64), np.asarray(f, dtype=np.int64)) for v, f in meshes]
+    meshes = [_checked(v, f) for v, f in meshes]
     groups: dict[tuple, list[int]] = {}
     keys: dict[tuple, tuple] = {}  # (id of faces array, n) -> group key: shared arrays hashed once
     for i, (v, f) in enumerate(meshes):
