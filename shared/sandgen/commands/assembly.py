@@ -133,6 +133,7 @@ def bench_assembly(
     """
     import math
     import os
+    import resource
     import tempfile
 
     import numpy as np
@@ -179,6 +180,7 @@ def bench_assembly(
             fail(f"{name}: {exc}")
         bar, update = _wave_bar(container.height_mm, name)
         t = time.time()
+        cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         with tempfile.TemporaryDirectory(prefix="sandgen-bench-out-") as out:
             try:
                 m = build_assembly(pool, container, seed, "stl", Path(out) / "bundle.zip", progress=update)
@@ -188,11 +190,14 @@ def bench_assembly(
                 continue
         bar.close()
         wall = time.time() - t
+        cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         report[name] = {
             "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
             "expected_grains": expected, "grains_poured": m["grains_poured"], "grains": m["grains"],
             "waves": len(m["pour"]["waves"]), "frames": m["pour"]["frames"],
             "pour_seconds": m["pour"]["seconds"], "wall_seconds": round(wall, 2),
+            # CPU time of the Blender child: on a shared machine the wall time also counts waiting.
+            "blender_cpu_seconds": round(cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime, 2),
             "grains_per_second": round(m["grains_poured"] / wall, 3),
             "porosity": m["porosity"], "CN": m["CN"],
         }
