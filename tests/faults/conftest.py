@@ -149,13 +149,18 @@ class Cluster:
         from services.worker.celery_app import make_celery
 
         w = CeleryWorker(self.settings, queues=queues, log_path=self.logs / f"worker-{name}.log")
-        app = make_celery(self.settings)
         deadline = time.monotonic() + 90
         while time.monotonic() < deadline:
             if not w.alive():
                 raise RuntimeError(f"worker {name} exited:\n{w.log_tail()}")
-            if _answers(app, w):
-                return w
+            app = make_celery(self.settings)
+            try:
+                if _answers(app, w):
+                    return w
+            except Exception:  # the broker was just restarted: ask again on a fresh connection
+                pass
+            finally:
+                app.close()
             time.sleep(0.3)
         w.stop()
         raise RuntimeError(f"worker {name} not ready in 90 s:\n{w.log_tail()}")

@@ -24,6 +24,8 @@ def _finished(cluster, job_id):
 def _check_and_record(cluster, job_id, name, t0, **detail):
     row = job_row(cluster, job_id)
     found = audit(cluster, job_id)
+    detail["max_batch_attempts"] = cluster.sql("SELECT max(attempts) FROM job_batches WHERE job_id = :id",
+                                               id=job_id)[0][0]
     survived = (row.status == "done" and found["found"] == found["expected"] and found["duplicated"] == 0
                 and not found["inconsistent_batches"])
     record("fault", name=name, survived=survived, grains_expected=found["expected"], grains_found=found["found"],
