@@ -6,8 +6,9 @@ shares the template's faces (one connectivity, one node2vec) like the synthetic 
 hidden behind an outer surface along a ray are filled; the manifest's *_before columns show what
 the resampling changed.
 
-Each file is checked on its own; a broken one (empty, unreadable, NaN, no triangles, open beyond
-repair, zero volume, rays that miss) is reported with its reason and skipped, the rest go through.
+Holes are closed first (column ``holes_closed``). Each file is checked on its own; a broken one
+(empty, unreadable, NaN, no triangles, not a closed manifold after repair, zero volume, rays from
+the centroid that miss, as for a ring) is reported with its reason and skipped; the rest go through.
 """
 
 from __future__ import annotations
@@ -223,7 +224,7 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
     files = [src] if src.is_file() else sorted(p for p in src.rglob("*") if p.is_file())
     meshes_in = [p for p in files if p.suffix.lower().lstrip(".") in FORMATS]
     report = ImportReport(ignored=len(files) - len(meshes_in))
-    template = sphere_template(600)
+    faces = np.array(sphere_template(600).faces)  # one array shared by all imported grains
     names, meshes, before, repairs, sources, taken = [], [], [], [], [], set()
     for path in tqdm(meshes_in, desc="import", unit="mesh", disable=not progress):
         try:
@@ -235,7 +236,7 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
             report.errors.append({"file": str(path), "reason": f"{type(exc).__name__}: {exc}"})
             continue
         names.append(_safe_name(path.stem, taken))
-        meshes.append((verts, np.array(template.faces)))
+        meshes.append((verts, faces))
         before.append(m)
         repairs.append(repaired)
         sources.append(str(path.relative_to(src)) if src.is_dir() else path.name)
