@@ -36,6 +36,12 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     assert (out / "grains" / "grain_00007.ply").read_bytes() == (again / "grains" / "grain_00007.ply").read_bytes()
 
 
+def test_synth_into_a_file_is_a_clear_error(tmp_path):
+    (tmp_path / "file").write_text("x")
+    result = runner.invoke(app, ["synth", "--n", "2", "--out", str(tmp_path / "file")])
+    assert result.exit_code == 2 and "cannot write" in result.output
+
+
 def test_stats_of_a_missing_or_broken_folder_is_a_clear_error(tmp_path):
     result = runner.invoke(app, ["stats", str(tmp_path / "nope")])
     assert result.exit_code == 2 and "not a grain folder" in result.output

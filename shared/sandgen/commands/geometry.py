@@ -20,7 +20,7 @@ def _shape_line(s: dict) -> str:
 
 def synth(
     n: int = typer.Option(1542, "--n", min=1, help="Number of grains."),
-    seed: int = typer.Option(0, "--seed", help="Random seed (same seed, same grains)."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Random seed (same seed, same grains)."),
     out: Path = typer.Option(..., "--out", help="Output grain folder."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
@@ -35,7 +35,10 @@ def synth(
     metrics = batch_metrics(meshes)
     names = [f"grain_{i:05d}" for i in range(n)]
     meta = {"kind": "synthetic", "generator": "sandgen.data.synth", "seed": seed, **params_meta()}
-    write_grain_folder(out, names, meshes, meta, metrics=metrics, progress=progress_enabled())
+    try:
+        write_grain_folder(out, names, meshes, meta, metrics=metrics, progress=progress_enabled())
+    except OSError as exc:
+        fail(f"cannot write {out}: {exc}")
     result = {"out": str(out), **summary(*([m[k] for m in metrics] for k in "DCFE"))}
     emit(result, as_json, f"wrote {n} grains to {out}\nsize   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}")
 
@@ -81,7 +84,7 @@ def import_meshes(
 
     try:
         report = import_folder(src, out, unit=unit, voxel_size=voxel_size, progress=progress_enabled())
-    except (ValueError, FileNotFoundError) as exc:
+    except (ValueError, OSError) as exc:
         fail(str(exc))
     result = {"out": str(out), **report.summary()}
     lines = [f"imported {len(report.imported)}, skipped {len(report.errors)}, ignored {report.ignored} non-mesh files"]
@@ -119,7 +122,7 @@ def metrics(
 
 def bench_geometry(
     n: int = typer.Option(1542, "--n", min=1, help="Number of synthetic grains."),
-    seed: int = typer.Option(0, "--seed"),
+    seed: int = typer.Option(0, "--seed", min=0),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Grains per second of synth, metrics and meshing over n synthetic grains, and meshing outcome rates."""
