@@ -123,3 +123,23 @@ def test_outermost_hits_match_trimesh_ray_casting(make):
     ref = np.zeros(600)
     np.maximum.at(ref, ray, np.einsum("ij,ij->i", loc, u[ray]))
     np.testing.assert_allclose(outermost_hits(v, np.asarray(mesh.faces), u), ref, atol=1e-12)
+
+
+def test_a_fine_copy_of_a_rough_grain_comes_back_close(tmp_path):
+    # A synthetic grain subdivided to 19k faces and imported: the 600 rays from its volume centroid
+    # sample it at other directions than its own vertices, so extremities between rays are lost
+    # (D and volume a few % low at most), the shape stays close.
+    from sandgen.data.importer import import_mesh
+    from sandgen.data.synth import synth_grains
+
+    verts, faces = synth_grains(4, seed=3)
+    for v in verts:
+        fine = trimesh.Trimesh(v, faces, process=False).subdivide().subdivide()
+        fine.export(tmp_path / "fine.ply")
+        out, before, closed = import_mesh(tmp_path / "fine.ply", 1.0)
+        truth, got = grain_metrics(v, faces), grain_metrics(out, faces)
+        assert not closed and before["n_vertices"] == len(fine.vertices)
+        assert before["volume"] == pytest.approx(truth["volume"], rel=1e-9)  # subdivision is exact
+        assert -0.05 < got["D"] / truth["D"] - 1 <= 1e-9
+        assert got["volume"] == pytest.approx(truth["volume"], rel=0.05)
+        assert got["C"] == pytest.approx(truth["C"], abs=0.04)
