@@ -21,6 +21,11 @@ the paper's (``fit_size_params``); they are drawn by stratified sampling (one un
 probability stratum, shuffled), so a set of N grains reproduces the gradation closely. Each grain is scaled so that its exact minimum-sphere diameter equals its target.
 
 Everything is deterministic per seed (one numpy Generator, fixed draw order).
+
+Limits. The fit constrains C/F/E means and spreads only, and these do not pin the model down
+(roughness and form trade off). The fitted grains are rather lumpy: over 500 grains of seed 0,
+solidity (volume / convex-hull volume) has median 0.86 (5-95 %: 0.73-0.93) and Wadell sphericity
+median 0.83; a fit that also targets measured solidity would need real scans to take it from.
 """
 
 from __future__ import annotations
