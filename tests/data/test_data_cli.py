@@ -79,3 +79,13 @@ def test_bench_geometry_small(tmp_path):
     assert doc["n"] == 8 and sum(doc["meshing"]["outcomes"].values()) == 8
     assert doc["meshing"]["outcomes"]["failed"] == 0
     assert all(doc[k]["grains_per_s"] > 0 for k in ("synth", "metrics", "min_sphere", "meshing"))
+
+
+def test_geometry_commands_import_nothing_heavy_at_startup():
+    import subprocess
+    import sys
+
+    code = ("import sys, sandgen.commands.geometry\n"
+            "print(sorted(m for m in ('pymeshlab', 'trimesh', 'scipy', 'torch', 'numpy') if m in sys.modules))")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0 and run.stdout.strip() == "[]", run.stdout + run.stderr
