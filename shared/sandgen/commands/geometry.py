@@ -141,6 +141,7 @@ def bench_geometry(
     def rate(seconds: float) -> dict:
         return {"seconds": round(seconds, 3), "grains_per_s": round(n / seconds, 1)}
 
+    load_before = os.getloadavg()[0]
     t = time.perf_counter()
     verts, faces = synth_grains(n, seed)
     t_synth = time.perf_counter() - t
@@ -165,7 +166,8 @@ def bench_geometry(
 
     result = {
         "n": n,
-        "machine": {"cpus": os.cpu_count(), "load_avg_1min": round(os.getloadavg()[0], 2)},
+        "machine": {"cpus": os.cpu_count(), "load_avg_1min_before": round(load_before, 2),
+                    "load_avg_1min_after": round(os.getloadavg()[0], 2)},
         "synth": rate(t_synth),
         "metrics": rate(t_metrics),
         "min_sphere": rate(t_sphere),
