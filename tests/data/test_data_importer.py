@@ -143,3 +143,20 @@ def test_a_fine_copy_of_a_rough_grain_comes_back_close(tmp_path):
         assert -0.05 < got["D"] / truth["D"] - 1 <= 1e-9
         assert got["volume"] == pytest.approx(truth["volume"], rel=0.05)
         assert got["C"] == pytest.approx(truth["C"], abs=0.04)
+
+
+def test_import_from_a_zip_archive(source, tmp_path):
+    import zipfile
+
+    archive = tmp_path / "download.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        z.write(source / "capsule.ply", "particles/capsule.ply")
+        z.write(source / "empty.stl", "particles/empty.stl")
+    report = import_folder(archive, tmp_path / "zout")
+    folder = read_grain_folder(tmp_path / "zout")
+    assert report.imported == ["capsule"] and folder.meta["source"] == str(archive)
+    assert folder.manifest[0]["source"] == "particles/capsule.ply"
+    assert report.errors == [{"file": f"{archive}:particles/empty.stl", "reason": "empty file"}]
+    (tmp_path / "bad.zip").write_bytes(b"not a zip")
+    with pytest.raises(ValueError, match="zip"):
+        import_folder(tmp_path / "bad.zip", tmp_path / "none")

@@ -73,7 +73,7 @@ def stats(
 
 
 def import_meshes(
-    src: Path = typer.Argument(..., help="A folder of STL/OBJ/PLY grain meshes (searched recursively) or one file."),
+    src: Path = typer.Argument(..., help="A folder of STL/OBJ/PLY grain meshes (searched recursively), a .zip of them, or one file."),
     out: Path = typer.Option(..., "--out", help="Output grain folder."),
     unit: str = typer.Option("mm", "--unit", help="Unit of the files: mm, um or voxel."),
     voxel_size: Optional[float] = typer.Option(None, "--voxel-size", help="Voxel edge in mm (with --unit voxel)."),

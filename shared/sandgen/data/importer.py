@@ -13,6 +13,7 @@ the centroid that miss, as for a ring) is reported with its reason and skipped; 
 
 from __future__ import annotations
 
+import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -199,7 +200,8 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
 
     Parameters
     ----------
-    src : folder of mesh files (or one mesh file); out : output grain folder.
+    src : folder of mesh files, a .zip archive of them (e.g. a Sand Atlas download) or one mesh
+    file; out : output grain folder.
     unit : 'mm', 'um' or 'voxel' (then ``voxel_size`` is the voxel edge in mm).
 
     Returns
@@ -221,6 +223,25 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
     src = Path(src)
     if not src.exists():
         raise FileNotFoundError(f"{src} does not exist")
+    if src.is_file() and src.suffix.lower() == ".zip":
+        import tempfile
+        import zipfile
+
+        with tempfile.TemporaryDirectory(prefix="sandgen-import-") as tmp:
+            try:
+                with zipfile.ZipFile(src) as archive:
+                    archive.extractall(tmp)  # member names are sanitised (no absolute or '..' paths)
+            except zipfile.BadZipFile as exc:
+                raise ValueError(f"{src} is not a readable zip archive ({exc})") from None
+            report = import_folder(Path(tmp), out, unit=unit, voxel_size=voxel_size, progress=progress)
+            for error in report.errors:
+                error["file"] = f"{src}:{Path(error['file']).relative_to(tmp)}"
+            if report.imported:
+                meta_path = Path(out) / "meta.json"
+                meta = json.loads(meta_path.read_text())
+                meta["source"] = str(src)
+                meta_path.write_text(json.dumps(meta, indent=2) + "\n")
+            return report
     files = [src] if src.is_file() else sorted(p for p in src.rglob("*") if p.is_file())
     meshes_in = [p for p in files if p.suffix.lower().lstrip(".") in FORMATS]
     report = ImportReport(ignored=len(files) - len(meshes_in))
