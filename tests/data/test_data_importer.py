@@ -160,3 +160,17 @@ def test_import_from_a_zip_archive(source, tmp_path):
     (tmp_path / "bad.zip").write_bytes(b"not a zip")
     with pytest.raises(ValueError, match="zip"):
         import_folder(tmp_path / "bad.zip", tmp_path / "none")
+
+
+def test_separate_bodies(tmp_path):
+    from sandgen.data.importer import import_mesh
+
+    grain = trimesh.creation.icosphere(subdivisions=3, radius=0.1)
+    speck = trimesh.creation.icosphere(subdivisions=1, radius=0.01).apply_translation([0.3, 0, 0])
+    twin = trimesh.creation.icosphere(subdivisions=3, radius=0.08).apply_translation([0.5, 0, 0])
+    trimesh.util.concatenate([grain, speck]).export(tmp_path / "speck.stl")
+    trimesh.util.concatenate([grain, twin]).export(tmp_path / "twins.stl")
+    _, before, _ = import_mesh(tmp_path / "speck.stl", 1.0)
+    assert before["n_vertices"] == len(grain.vertices) and before["volume"] == pytest.approx(grain.volume)
+    with pytest.raises(ValueError, match="2 separate bodies"):
+        import_mesh(tmp_path / "twins.stl", 1.0)

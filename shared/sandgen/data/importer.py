@@ -49,7 +49,8 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
     """Weld duplicate vertices, drop degenerate faces, fix winding and close holes.
 
     Holes are filled by trimesh (single triangles and quads), then by PyMeshLab's hole closing (any
-    size); edges shared by more than two faces are not repaired.
+    size); edges shared by more than two faces are not repaired. Of several separate bodies, the
+    largest is kept when the others are specks (under 1 % of its volume); otherwise it is an error.
 
     Returns
     -------
@@ -78,11 +79,26 @@ def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.
                 f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
                 f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
             )
+        if mesh.body_count > 1:
+            mesh = _main_body(mesh)
         if mesh.volume < 0:
             mesh.invert()
         if not mesh.volume > 0:
             raise MeshImportError("mesh encloses no volume")
     return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), repaired
+
+
+SPECK_FRACTION = 0.01  # bodies below this fraction of the largest one's volume are dropped as specks
+
+
+def _main_body(mesh):
+    """The largest closed body of a multi-body mesh when the others are specks, else MeshImportError."""
+    bodies = sorted(mesh.split(only_watertight=False), key=lambda b: abs(b.volume), reverse=True)
+    big = abs(bodies[0].volume)
+    others = [abs(b.volume) for b in bodies[1:]]
+    if max(others) >= SPECK_FRACTION * big:
+        raise MeshImportError(f"file holds {len(bodies)} separate bodies (one grain per file expected)")
+    return bodies[0]
 
 
 def volume_centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
