@@ -100,7 +100,10 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
         insert_s = time.perf_counter() - t0
         with session_scope(settings) as s:
             mesh_bytes = s.execute(select(func.avg(func.length(Grain.mesh)))).scalar_one()
-            s.execute(text("ANALYZE grains"))
+        # What autovacuum does to a table after bulk inserts: statistics, and the visibility map that
+        # lets the (d) INCLUDE (c, f, e) index answer region queries without touching the heap.
+        with engine_for(settings.catalog_url).connect() as conn:
+            conn.execution_options(isolation_level="AUTOCOMMIT").execute(text("VACUUM ANALYZE grains"))
         latency, matched = {}, []
         with ApiServer(settings) as server, httpx.Client(base_url=server.url, timeout=30) as client:
             for endpoint in ("/grains", "/stats"):

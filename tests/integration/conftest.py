@@ -32,7 +32,7 @@ def _service(tmp_path, model_dir):
     redis.Redis.from_url(REDIS_URL).flushdb()
     with scratch_postgres("sandgen_it") as url:
         settings = Settings(database_url=url, celery_broker_url=REDIS_URL, sandgen_data_dir=tmp_path,
-                            sandgen_model_dir=model_dir)
+                            sandgen_model_dir=model_dir, sandgen_task_retries=2, sandgen_retry_backoff_s=0.2)
         upgrade(settings.catalog_url)
         with session_scope(settings) as s:
             _, token = create_key(s, "integration", ["generate", "read"])

@@ -24,13 +24,18 @@ CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "
                "volume", "area", "watertight", "n_vertices", "created_at")
 
 
-def grain_out(row, request: Request) -> GrainOut:
-    """A catalog row (Grain or listing row) as the API's grain."""
+def mesh_url_template(request: Request) -> str:
+    """The mesh URL with `{id}` in place of the grain id (url_for once per request, not per row)."""
+    return str(request.url_for("grain_mesh", grain_id="GRAINID")).replace("GRAINID", "{id}")
+
+
+def grain_out(row, mesh_url: str) -> GrainOut:
+    """A catalog row (Grain or listing row) as the API's grain; mesh_url from mesh_url_template."""
     return GrainOut(
         id=row.id, model_version=row.model_version, job_id=row.job_id, batch_index=row.batch_index,
         sample_index=row.sample_index, seed=row.seed, D_mm=row.d, C=row.c, F=row.f, E=row.e,
         volume=row.volume, area=row.area, watertight=row.watertight, n_vertices=row.n_vertices,
-        created_at=row.created_at, mesh_url=str(request.url_for("grain_mesh", grain_id=row.id)),
+        created_at=row.created_at, mesh_url=mesh_url.format(id=row.id),
     )
 
 
@@ -79,7 +84,8 @@ def list_grains(
         rows, next_cursor = queries.list_grains(session, flt, limit, cursor, descending=order == "desc")
     except FilterError as exc:
         raise unprocessable(exc.field, str(exc)) from None
-    items = [grain_out(r, request) for r in rows]
+    template = mesh_url_template(request)
+    items = [grain_out(r, template) for r in rows]
     if format == "csv":
         buf = io.StringIO()
         writer = csv.writer(buf, lineterminator="\n")
@@ -99,7 +105,7 @@ def get_grain(grain_id: str, request: Request, session: SessionDep):
     grain = queries.get_grain(session, grain_id)
     if grain is None:
         return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
-    return grain_out(grain, request)
+    return grain_out(grain, mesh_url_template(request))
 
 
 @router.get("/grains/{grain_id}/mesh", name="grain_mesh", operation_id="get_grain_mesh",

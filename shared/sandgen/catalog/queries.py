@@ -165,10 +165,30 @@ def count_grains(session: Session, flt: GrainFilter) -> int:
     return int(session.execute(where(select(func.count()).select_from(Grain), flt)).scalar_one())
 
 
+def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
+    """Rows of a select fetched on the session's driver connection, bypassing SQLAlchemy's row objects.
+
+    For tens of thousands of rows of four floats this is several times faster (psycopg in binary
+    mode; measured with `sandgen bench catalog`), and it stays in the session's transaction.
+    """
+    conn = session.connection()
+    compiled = stmt.compile(dialect=conn.dialect)
+    params = compiled.params
+    if compiled.positional:
+        params = tuple(params[name] for name in compiled.positiontup)
+    driver = conn.connection.driver_connection
+    cursor = driver.cursor(binary=True) if conn.dialect.name == "postgresql" else driver.cursor()
+    try:
+        cursor.execute(str(compiled), params)
+        return cursor.fetchall()
+    finally:
+        cursor.close()
+
+
 def measures(session: Session, flt: GrainFilter) -> dict[str, np.ndarray]:
     """D, C, F, E of every grain matching the filter, as (N,) float64 arrays (D in mm)."""
-    rows = session.execute(where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)).all()
-    a = np.asarray(rows, dtype=np.float64).reshape(-1, 4)
+    rows = _driver_rows(session, where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt))
+    a = np.array(rows, dtype=np.float64).reshape(-1, 4)
     return {"D": a[:, 0], "C": a[:, 1], "F": a[:, 2], "E": a[:, 3]}
 
 

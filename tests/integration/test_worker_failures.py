@@ -1,0 +1,70 @@
+"""Service mode: a batch that keeps failing is retried with backoff by the Celery worker, then fails
+its job with the reason; a batch delivered twice stores its grains once."""
+
+import time
+
+import pytest
+from sandgen_client.api.jobs import get_job
+from sqlalchemy import func, select
+
+from sandgen.catalog import jobs
+from sandgen.catalog.db import session_scope
+from sandgen.catalog.models import Grain, JobBatch
+from sandgen.runtime.pipeline import batch_seed
+from services.worker.dispatch import CeleryDispatcher
+
+pytestmark = pytest.mark.integration
+
+
+def _job(settings, n, model=None) -> str:
+    sizes = jobs.batch_sizes(n, settings.sandgen_batch_size)
+    with session_scope(settings) as s:
+        return jobs.create_generation_job(s, n, {"n": n, "seed": 3, "model": model}, "tiny",
+                                          settings.sandgen_batch_size,
+                                          [batch_seed(3, i) for i in range(len(sizes))]).id
+
+
+def _wait(client, job_id, timeout=180.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        job = get_job.sync(job_id, client=client)
+        if job.status in ("done", "failed"):
+            return job
+        time.sleep(0.3)
+    raise AssertionError(f"job {job_id} not finished")
+
+
+def _wait_broker_drained(settings, timeout=60.0):
+    """Until the generation queue and the transport's unacknowledged set are both empty."""
+    import redis
+
+    r = redis.Redis.from_url(settings.celery_broker_url)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if r.llen(settings.sandgen_generation_queue) == 0 and r.hlen("unacked") == 0:
+            return
+        time.sleep(0.2)
+    raise AssertionError("broker still holds generation tasks")
+
+
+@pytest.mark.parametrize("deployment", ["service"], indirect=True)
+def test_retries_then_failure_and_duplicate_delivery(deployment):
+    settings, client = deployment.settings, deployment.client
+    dispatcher = CeleryDispatcher(settings)
+
+    broken = _job(settings, 5, model="vanished-model")  # accepted once, its model gone since
+    dispatcher.submit_generation(broken)
+    job = _wait(client, broken)
+    assert job.status == "failed" and "unknown model" in job.error
+    with session_scope(settings) as s:
+        batch = s.get(JobBatch, (broken, 0))
+        assert (batch.status, batch.attempts) == ("failed", settings.sandgen_task_retries + 1)
+
+    twice = _job(settings, 6)
+    dispatcher.submit_generation(twice)
+    dispatcher.app.send_task("sandgen.generate_batch", args=[twice, 0], queue=settings.sandgen_generation_queue)
+    job = _wait(client, twice)
+    assert (job.status, job.n_done) == ("done", 6)
+    _wait_broker_drained(settings)  # the duplicate delivery has run (and been acknowledged) too
+    with session_scope(settings) as s:
+        assert s.execute(select(func.count()).select_from(Grain).where(Grain.job_id == twice)).scalar_one() == 6
