@@ -53,8 +53,9 @@ def test_size_law_is_fitted_to_the_paper():
     assert q(grid).std() == pytest.approx(PAPER["size"]["std"], rel=1e-4)
 
 
-def test_calibration_against_the_paper_database_row():
-    verts, faces = synth_grains(1542, seed=0)
+@pytest.mark.parametrize("seed", [0, 1])  # 0 is the seed of the issue (and of the fit), 1 is not
+def test_calibration_against_the_paper_database_row(seed):
+    verts, faces = synth_grains(1542, seed=seed)
     D = np.array([min_sphere_diameter(v) for v in verts])
     C, F, E = cfe(verts, faces)
     s = summary(D, C, F, E)
