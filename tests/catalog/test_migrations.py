@@ -52,3 +52,18 @@ def test_downgrade_to_base_and_back(tmp_path):
 def test_single_head():
     heads = ScriptDirectory.from_config(alembic_config("sqlite://")).get_heads()
     assert len(heads) == 1, f"migration branches: {heads}"
+
+
+def test_ping_reports_a_schema_behind_the_code(tmp_path):
+    import pytest
+
+    from sandgen.catalog.db import ping
+    from sandgen.config import Settings
+
+    url = f"sqlite:///{tmp_path / 'old.sqlite'}"
+    settings = Settings(database_url=url)
+    upgrade(url, "0001")
+    with pytest.raises(RuntimeError, match="alembic upgrade head"):
+        ping(settings)
+    upgrade(url)
+    ping(settings)

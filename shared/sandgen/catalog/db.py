@@ -76,7 +76,20 @@ def upgrade(url: str, revision: str = "head") -> None:
     command.upgrade(alembic_config(url), revision)
 
 
+@lru_cache(maxsize=1)
+def head_revision() -> str:
+    """The newest revision of migrations/ (read once per process)."""
+    from alembic.script import ScriptDirectory
+
+    return ScriptDirectory.from_config(alembic_config("sqlite://")).get_current_head()
+
+
 def ping(settings: Settings) -> None:
-    """Raise when the catalog database cannot answer `SELECT 1`."""
+    """Raise when the catalog cannot answer or its schema is not at the newest migration."""
+    from alembic.migration import MigrationContext
+
     with engine_for(settings.catalog_url).connect() as conn:
         conn.execute(text("SELECT 1"))
+        current = MigrationContext.configure(conn).get_current_revision()
+    if current != head_revision():
+        raise RuntimeError(f"catalog schema at {current}, code expects {head_revision()}: run `alembic upgrade head`")
