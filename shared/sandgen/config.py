@@ -52,6 +52,9 @@ class Settings(BaseSettings):
         default=True, description="Embedded mode only: start the in-process worker with the API."
     )
     sandgen_threads: int = Field(default=1, ge=1, description="Compute threads of one worker process.")
+    sandgen_reference_dir: Path | None = Field(
+        default=None, description="Grain folder that `source: reference` assemblies draw from."
+    )
     sandgen_generation_queue: str = "generation"
     sandgen_deposition_queue: str = "deposition"
     sandgen_host: str = "127.0.0.1"
