@@ -1,0 +1,123 @@
+"""A deposition that fails or whose Blender process dies mid-pour: the assembly is failed with its
+reason, the catalog's grains stay, and the same request poured again succeeds."""
+
+import os
+import signal
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+
+from conftest import wait_for
+from sandgen.catalog.testing import ellipsoid_grains, seed_catalog
+from sandgen.config import Settings
+from sandgen.security.reliability import record
+
+pytestmark = [pytest.mark.faults, pytest.mark.timeout(420)]
+SEEDED = 300
+REQUEST = {"container": {"diameter_mm": 0.8, "height_mm": 0.8}, "seed": 5, "format": "stl"}
+
+
+def _descendants(pid: int) -> list[int]:
+    """Pids of every process below pid (from /proc)."""
+    children: dict[int, list[int]] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            children.setdefault(ppid, []).append(int(entry.name))
+    out, todo = [], [pid]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            out.append(child)
+            todo.append(child)
+    return out
+
+
+def _blender_children(worker_pid: int) -> list[int]:
+    found = []
+    for pid in _descendants(worker_pid):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")
+        except OSError:
+            continue
+        if b"sandgen.assembly.blender_pour" in cmd:
+            found.append(pid)
+    return found
+
+
+def _assembly(api, aid):
+    return httpx.get(f"{api.url}/assemblies/{aid}", timeout=30).json()
+
+
+def _grains(cluster) -> int:
+    return cluster.sql("SELECT count(*) FROM grains")[0][0]
+
+
+@pytest.fixture(scope="module")
+def seeded(cluster):
+    seed_catalog(Settings(database_url=cluster.direct_url), ellipsoid_grains(SEEDED, seed=21), batch_size=100)
+    return cluster
+
+
+def test_failed_deposition_is_recorded_and_grains_stay(seeded):
+    cluster = seeded
+    api = cluster.api()
+    worker = cluster.worker("deposition", queues="deposition")
+    try:
+        t0 = time.monotonic()
+        r = httpx.post(f"{api.url}/assemblies", json={"container": {"diameter_mm": 0.06, "height_mm": 0.06}},
+                       headers=cluster.headers(), timeout=30)
+        assert r.status_code == 202, r.text
+        aid = r.json()["id"]
+        failed = wait_for(lambda: (a := _assembly(api, aid))["status"] in ("failed", "done") and a, 120,
+                          "the assembly to fail")
+        assert failed["status"] == "failed" and failed["error"], failed
+        bundle = httpx.get(f"{api.url}/assemblies/{aid}/bundle", timeout=30)
+        assert bundle.status_code == 409 and "failed" in bundle.json()["detail"]
+        assert _grains(cluster) == SEEDED
+        record("fault", name="deposition_fails", survived=True, grains_expected=SEEDED, grains_found=_grains(cluster),
+               seconds=round(time.monotonic() - t0, 1), detail={"error": failed["error"][:200]})
+    finally:
+        worker.stop()
+        api.stop()
+
+
+def test_blender_killed_mid_pour_then_retried(seeded):
+    cluster = seeded
+    api = cluster.api()
+    worker = cluster.worker("deposition-kill", queues="deposition")
+    try:
+        t0 = time.monotonic()
+        r = httpx.post(f"{api.url}/assemblies", json=REQUEST, headers=cluster.headers(), timeout=30)
+        assert r.status_code == 202, r.text
+        aid = r.json()["id"]
+        victims = wait_for(lambda: _blender_children(worker.pid), 120, "the Blender pour to start", poll_s=0.2)
+        for pid in victims:
+            os.kill(pid, signal.SIGKILL)
+        failed = wait_for(lambda: (a := _assembly(api, aid))["status"] in ("failed", "done") and a, 120,
+                          "the assembly to be failed")
+        assert failed["status"] == "failed" and failed["error"], failed
+        assert worker.alive()  # the worker survives its child's death
+        assert _grains(cluster) == SEEDED
+
+        again = httpx.post(f"{api.url}/assemblies", json=REQUEST, headers=cluster.headers(), timeout=30)
+        assert again.status_code == 202
+        rid = again.json()["id"]
+        done = wait_for(lambda: (a := _assembly(api, rid))["status"] in ("failed", "done") and a, 300,
+                        "the retried assembly to finish", poll_s=1.0)
+        bundle = httpx.get(f"{api.url}/assemblies/{rid}/bundle", timeout=60)
+        survived = done["status"] == "done" and bundle.status_code == 200 and _grains(cluster) == SEEDED
+        record("fault", name="blender_killed_mid_pour", survived=survived, grains_expected=SEEDED,
+               grains_found=_grains(cluster), seconds=round(time.monotonic() - t0, 1),
+               detail={"error": failed["error"][:200], "retry_status": done["status"],
+                       "retry_error": (done.get("error") or "")[:200]})
+        assert done["status"] == "done", done
+        assert bundle.status_code == 200 and bundle.content[:2] == b"PK"
+        assert _grains(cluster) == SEEDED
+    finally:
+        worker.stop()
+        api.stop()
