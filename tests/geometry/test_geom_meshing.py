@@ -42,7 +42,7 @@ def test_sphere_cloud_meshes_by_ball_pivoting():
 def test_radial_triangulation_from_the_star_centre_is_the_template():
     v, faces = synth_grains(1, seed=4)
     got = radial_triangulation(v[0], np.zeros(3))
-    canon = lambda f: {tuple(np.roll(t, -int(np.argmin(t)))) for t in f}  # noqa: E731
+    canon = lambda f: {tuple(np.roll(t, -int(np.argmin(t)))) for t in f}
     assert got is not None and canon(got) == canon(faces)
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 
@@ -25,8 +24,8 @@ def synth(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Write N synthetic F50-like grains (600 vertices each, PLY in mm) and their manifest."""
-    from sandgen.data.synth import params_meta, synth_grains
     from sandgen.data.folder import write_grain_folder
+    from sandgen.data.synth import params_meta, synth_grains
     from sandgen.geometry.metrics import batch_metrics
     from sandgen.geometry.stats import summary
 
@@ -45,8 +44,8 @@ def synth(
 
 def stats(
     directory: Path = typer.Argument(..., help="A grain folder."),
-    d_min: Optional[float] = typer.Option(None, "--d-min", help="Lower end of a D range (mm) for out_of_range."),
-    d_max: Optional[float] = typer.Option(None, "--d-max", help="Upper end of a D range (mm) for out_of_range."),
+    d_min: float | None = typer.Option(None, "--d-min", help="Lower end of a D range (mm) for out_of_range."),
+    d_max: float | None = typer.Option(None, "--d-max", help="Upper end of a D range (mm) for out_of_range."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Gradation and shape statistics of a grain folder (from its manifest)."""
@@ -76,7 +75,7 @@ def import_meshes(
     src: Path = typer.Argument(..., help="A folder of STL/OBJ/PLY grain meshes (searched recursively), a .zip of them, or one file."),
     out: Path = typer.Option(..., "--out", help="Output grain folder."),
     unit: str = typer.Option("mm", "--unit", help="Unit of the files: mm, um or voxel."),
-    voxel_size: Optional[float] = typer.Option(None, "--voxel-size", help="Voxel edge in mm (with --unit voxel)."),
+    voxel_size: float | None = typer.Option(None, "--voxel-size", help="Voxel edge in mm (with --unit voxel)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Resample real grain meshes to the 600-vertex template form (metrics before and after)."""
@@ -97,7 +96,7 @@ def import_meshes(
 
 
 def metrics(
-    meshes: List[Path] = typer.Argument(..., help="Mesh files (STL/OBJ/PLY, mm)."),
+    meshes: list[Path] = typer.Argument(..., help="Mesh files (STL/OBJ/PLY, mm)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """D, C, F, E, volume, area, watertightness and vertex count of mesh files."""

@@ -40,7 +40,6 @@ from scipy.special import betaincinv, sph_harm_y
 from sandgen.geometry.sphere import min_sphere_diameter
 from sandgen.geometry.template import sphere_template
 
-
 CHUNK = 2048  # grains computed at once (memory bound, not a parameter of the result)
 
 
@@ -87,7 +86,7 @@ def sh_basis(n: int = 600, l_max: int = 16) -> tuple[np.ndarray, np.ndarray]:
     phi = np.arctan2(u[:, 1], u[:, 0])
     rows, degree = [], []
     for l in range(2, l_max + 1):
-        for m in range(0, l + 1):
+        for m in range(l + 1):
             y = sph_harm_y(l, m, theta, phi)
             if m == 0:
                 rows.append(y.real)
@@ -240,7 +239,7 @@ def fit_shape_params(table: dict, n: int = 1542, seed: int = 0, start: ShapePara
     template = sphere_template(600)
 
     def params(x):
-        sig = lambda t: 1.0 / (1.0 + np.exp(-t))  # noqa: E731
+        sig = lambda t: 1.0 / (1.0 + np.exp(-t))
         return replace(start, elong_mean=sig(x[0]), elong_conc=np.exp(x[1]), flat_mean=sig(x[2]),
                        flat_conc=np.exp(x[3]), rough=np.exp(x[4]))
 
@@ -250,7 +249,7 @@ def fit_shape_params(table: dict, n: int = 1542, seed: int = 0, start: ShapePara
         got = dict(C_mean=c.mean(), F_mean=f.mean(), E_mean=e.mean(), C_std=c.std(), F_std=f.std(), E_std=e.std())
         return sum((got[k] - table[k]) ** 2 for k in keys)
 
-    logit = lambda p: np.log(p / (1.0 - p))  # noqa: E731
+    logit = lambda p: np.log(p / (1.0 - p))
     x0 = [logit(start.elong_mean), np.log(start.elong_conc), logit(start.flat_mean), np.log(start.flat_conc), np.log(start.rough)]
     res = minimize(loss, x0, method="Nelder-Mead", options={"maxfev": max_evals, "xatol": 1e-4, "fatol": 1e-8})
     return params(res.x)

@@ -8,7 +8,7 @@ C + F + E = 1.
 
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
