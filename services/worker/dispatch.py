@@ -6,11 +6,14 @@ so the broker only carries ids and a lost message can be re-sent from the databa
 
 from __future__ import annotations
 
+import logging
 from typing import Protocol
 
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
 from sandgen.config import Settings
+
+log = logging.getLogger("sandgen.dispatch")
 
 
 class Dispatcher(Protocol):
@@ -33,9 +36,14 @@ class CeleryDispatcher:
         """Send a task for each pending batch of the job."""
         with session_scope(self.settings) as s:
             pending = [b.batch_index for b in jobs.job_batches(s, job_id) if b.status == "pending"]
-        for index in pending:
-            self.app.send_task("sandgen.generate_batch", args=[job_id, index],
-                               queue=self.settings.sandgen_generation_queue)
+        from kombu.exceptions import OperationalError
+
+        try:
+            for index in pending:
+                self.app.send_task("sandgen.generate_batch", args=[job_id, index],
+                                   queue=self.settings.sandgen_generation_queue)
+        except OperationalError as exc:  # broker down: the job is in the catalog, the reconciler sends it
+            log.warning("broker unreachable, job %s left to the reconciler: %s", job_id, exc)
 
     def submit_assembly(self, assembly_id: str) -> None:
         self.app.send_task("sandgen.deposit_assembly", args=[assembly_id],

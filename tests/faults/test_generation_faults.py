@@ -108,3 +108,27 @@ def test_postgres_unreachable_then_back(cluster):
     finally:
         worker.stop()
         api.stop()
+
+
+def test_broker_down_when_a_job_is_submitted(cluster):
+    api = cluster.api()
+    worker = cluster.worker("broker-down")
+    try:
+        t0 = time.monotonic()
+        cluster.redis.kill()
+        try:
+            ready = httpx.get(f"{api.url}/readyz", timeout=30)
+            assert ready.status_code == 503 and ready.json()["checks"]["broker"] != "ok"
+            started = time.monotonic()
+            r = httpx.post(f"{api.url}/grains:generate", json={"n": N, "seed": 4}, headers=cluster.headers(),
+                           timeout=60)
+            submit_s = time.monotonic() - started
+            assert r.status_code == 202, r.text  # recorded in the catalog: the reconciler sends it
+            job_id = r.json()["id"]
+        finally:
+            cluster.redis.start()
+        wait_for(_finished(cluster, job_id), 180, "the job to finish once the broker is back")
+        _check_and_record(cluster, job_id, "broker_down_at_submit", t0, submit_s=round(submit_s, 2))
+    finally:
+        worker.stop()
+        api.stop()
