@@ -183,3 +183,17 @@ def test_missing_grains_without_a_model_fail_clearly(client, settings, tmp_path)
     aid = client.post("/assemblies", json={"size": {"d_min": 0.2, "d_max": 0.3}}).json()["id"]
     assert run_assembly(aid, no_model) == "failed"
     assert "no grains can be generated" in client.get(f"/assemblies/{aid}").json()["error"]
+
+
+def test_estimated_volume_when_nothing_matches(settings, make_grains):
+    from sandgen.assembly.job import estimated_volume
+    from sandgen.assembly.selection import Filters
+    from sandgen.catalog.db import session_scope
+
+    with session_scope(settings) as s:
+        assert estimated_volume(s, Filters(d_min=0.2, d_max=0.2)) == pytest.approx(0.15 * 0.2 ** 3)
+    add_grains(settings, make_grains(10, 0.3, seed=1))
+    with session_scope(settings) as s:
+        small, large = estimated_volume(s, Filters(d_max=0.1)), estimated_volume(s, Filters(d_min=0.5))
+        # Ellipsoids of D about 0.3: volume / D^3 = pi/6 x axis ratios, between 0.1 and 0.35.
+        assert 0.1 * 0.1 ** 3 < small < 0.35 * 0.3 ** 3 and large > small

@@ -83,6 +83,22 @@ def catalog_pool(session, ids: list[str]) -> list[PoolGrain]:
     return pool
 
 
+def estimated_volume(session, filters: Filters) -> float:
+    """Mean volume (mm^3) of grains matching filters that no catalog grain matches yet: the catalog's
+    median volume / D^3 ratio (0.15 for an empty catalog, about that of F50-like grains) times the
+    cube of the middle of the D range (or of the catalog's median D, 0.23 mm when empty)."""
+    from sqlalchemy import select
+
+    from sandgen.catalog.models import Grain
+
+    rows = np.array(session.execute(select(Grain.d, Grain.volume).limit(5000)).all(), dtype=np.float64).reshape(-1, 2)
+    ratio = float(np.median(rows[:, 1] / rows[:, 0] ** 3)) if len(rows) else 0.15
+    d_typical = float(np.median(rows[:, 0])) if len(rows) else 0.23
+    lo = filters.d_min if filters.d_min is not None else min(d_typical, filters.d_max or d_typical)
+    hi = filters.d_max if filters.d_max is not None else max(d_typical, lo)
+    return ratio * (0.5 * (lo + hi)) ** 3
+
+
 def generation_size(deficit: int, match_fraction: float, limit: int) -> int:
     """Grains to generate so that about `deficit` of them match (generated grains are filtered)."""
     frac = min(1.0, max(match_fraction, 1e-3))
@@ -163,7 +179,8 @@ def _prepare(s, settings, assembly_id: str) -> dict:
     else:
         ids, volumes = catalog_candidates(s, filters)
         # As many as the container is expected to take (the pool draws up to pool_size of them).
-        needed = expected_count(container.volume_mm3, float(volumes.mean())) if len(ids) else 1
+        mean_volume = float(volumes.mean()) if len(ids) else estimated_volume(s, filters)
+        needed = expected_count(container.volume_mm3, mean_volume)
         if len(ids) < needed:
             rounds = int(params.get("generation_rounds", 0))
             if rounds >= MAX_GENERATION_ROUNDS:
