@@ -24,9 +24,10 @@ demo: install
 test: install
 	$(BIN)/python -m pytest -q --timeout=1800 tests
 
-## Fault injection and security checks; writes out/reliability.json.
+## Access, bad-input, schemathesis and fault-injection tests; writes out/reliability.json (README figures).
 faults: install
-	$(BIN)/python -m pytest -q tests/faults
+	rm -rf out/reliability
+	$(BIN)/python -m pytest -q -p no:cacheprovider tests/security tests/fuzz tests/faults
 	$(BIN)/sandgen bench reliability --out out/reliability.json --json
 
 openapi: install

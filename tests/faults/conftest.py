@@ -6,11 +6,7 @@ workers and the API as processes (services.api.server helpers). Everything binds
 from __future__ import annotations
 
 import os
-import shutil
 import signal
-import socket
-import subprocess
-import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,114 +19,10 @@ from sandgen.catalog.db import session_scope, upgrade
 from sandgen.catalog.testing import scratch_postgres
 from sandgen.config import Settings
 from sandgen.security.keystore import create_key
-from services.api.server import ApiServer, CeleryWorker, free_port
+from sandgen.security.testing import RedisServer, TcpProxy
+from services.api.server import ApiServer, CeleryWorker
 
 PG_PORT = 5432
-
-
-class RedisServer:
-    """A redis-server child on 127.0.0.1:port without persistence: a restart empties it, as a crash would."""
-
-    def __init__(self, port: int, log_path: Path):
-        self.port, self.log_path = port, log_path
-        self.url = f"redis://127.0.0.1:{port}/0"
-        self.proc: subprocess.Popen | None = None
-        self.start()
-
-    def start(self, wait_s: float = 15.0) -> None:
-        log = open(self.log_path, "ab")
-        self.proc = subprocess.Popen(
-            [shutil.which("redis-server"), "--bind", "127.0.0.1", "--port", str(self.port), "--save", "",
-             "--appendonly", "no", "--protected-mode", "yes"], stdout=log, stderr=subprocess.STDOUT,
-            start_new_session=True)
-        log.close()
-        deadline = time.monotonic() + wait_s
-        while time.monotonic() < deadline:
-            try:
-                with socket.create_connection(("127.0.0.1", self.port), timeout=0.5) as s:
-                    s.sendall(b"PING\r\n")
-                    if s.recv(16).startswith(b"+PONG"):
-                        return
-            except OSError:
-                time.sleep(0.1)
-        raise RuntimeError(f"redis-server on {self.port} did not start")
-
-    def kill(self) -> None:
-        """SIGKILL (no shutdown save): every queue and key is lost."""
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGKILL)
-            self.proc.wait(timeout=10)
-
-    def restart(self) -> None:
-        self.kill()
-        self.start()
-
-
-class TcpProxy:
-    """A loopback TCP forwarder; `cut()` drops every connection and refuses new ones, `restore()` reopens."""
-
-    def __init__(self, target_port: int):
-        self.target_port = target_port
-        self.port = free_port()
-        self._lock = threading.Lock()
-        self._conns: list[socket.socket] = []
-        self._listener: socket.socket | None = None
-        self.restore()
-
-    def restore(self) -> None:
-        listener = socket.socket()
-        listener.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        listener.bind(("127.0.0.1", self.port))
-        listener.listen(64)
-        self._listener = listener
-        threading.Thread(target=self._accept, args=(listener,), daemon=True).start()
-
-    def _accept(self, listener: socket.socket) -> None:
-        while True:
-            try:
-                client, _ = listener.accept()
-            except OSError:
-                return  # listener closed by cut()
-            try:
-                upstream = socket.create_connection(("127.0.0.1", self.target_port), timeout=5)
-                upstream.settimeout(None)
-            except OSError:
-                client.close()
-                continue
-            with self._lock:
-                self._conns += [client, upstream]
-            for a, b in ((client, upstream), (upstream, client)):
-                threading.Thread(target=self._pump, args=(a, b), daemon=True).start()
-
-    @staticmethod
-    def _pump(src: socket.socket, dst: socket.socket) -> None:
-        try:
-            while chunk := src.recv(65536):
-                dst.sendall(chunk)
-        except OSError:
-            pass
-        finally:
-            for s in (src, dst):
-                try:
-                    s.shutdown(socket.SHUT_RDWR)
-                except OSError:
-                    pass
-
-    def cut(self) -> None:
-        if self._listener is not None:
-            self._listener.close()
-            self._listener = None
-        with self._lock:
-            conns, self._conns = self._conns, []
-        for s in conns:
-            try:
-                s.shutdown(socket.SHUT_RDWR)
-            except OSError:
-                pass
-            s.close()
-
-    def close(self) -> None:
-        self.cut()
 
 
 @dataclass
@@ -201,7 +93,7 @@ def kill_group(worker: CeleryWorker) -> None:
 def cluster(tmp_path_factory, tiny_model_dir):
     """A fresh service-mode deployment per test module: scratch database, own Redis, proxy, API key."""
     logs = tmp_path_factory.mktemp("faults")
-    redis_server = RedisServer(free_port(), logs / "redis.log")
+    redis_server = RedisServer(logs / "redis.log")
     proxy = TcpProxy(PG_PORT)
     try:
         with scratch_postgres("test_faults") as direct_url:

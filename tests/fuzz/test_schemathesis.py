@@ -24,22 +24,21 @@ from sandgen.config import Settings
 from sandgen.paths import REPO_ROOT
 from sandgen.security.keystore import create_key
 from sandgen.security.reliability import record
+from sandgen.security.testing import RedisServer
 from services.api.server import ApiServer
 
 MAX_EXAMPLES = 25
-BROKER = "redis://127.0.0.1:6379/12"
 CASES: collections.Counter = collections.Counter()
 FAILURES: collections.Counter = collections.Counter()
 
 
 @pytest.fixture(scope="module")
 def served(tmp_path_factory, tiny_model_dir):
-    """(base URL, API key) of a served API over a seeded scratch PostgreSQL catalog."""
-    import redis
-
+    """(base URL, API key) of a served API over a seeded scratch PostgreSQL catalog and a private Redis."""
     tmp = tmp_path_factory.mktemp("fuzz")
+    broker = RedisServer(tmp / "redis.log")
     with scratch_postgres("test_fuzz") as url:
-        settings = Settings(database_url=url, celery_broker_url=BROKER, sandgen_data_dir=tmp,
+        settings = Settings(database_url=url, celery_broker_url=broker.url, sandgen_data_dir=tmp,
                             sandgen_model_dir=tiny_model_dir, sandgen_require_keys=True,
                             sandgen_rate_limit_per_minute=100_000)
         upgrade(url)
@@ -53,7 +52,7 @@ def served(tmp_path_factory, tiny_model_dir):
             yield server.url, token
         finally:
             server.stop()
-            redis.Redis.from_url(BROKER).flushdb()
+            broker.kill()
             if CASES:
                 record("schemathesis", operations=len(CASES), cases=sum(CASES.values()),
                        failures=sum(FAILURES.values()))

@@ -7,9 +7,7 @@ from sqlalchemy.orm import sessionmaker
 
 from sandgen.catalog.db import engine_for, make_engine, upgrade
 from sandgen.catalog.testing import scratch_postgres
-
-REDIS_URL = "redis://127.0.0.1:6379/13"
-
+from sandgen.security.testing import RedisServer
 
 @pytest.fixture(params=["sqlite", "postgresql"])
 def catalog_url(request, tmp_path):
@@ -33,13 +31,20 @@ def session_maker(catalog_url):
     engine.dispose()
 
 
+@pytest.fixture(scope="session")
+def private_redis(tmp_path_factory):
+    """A redis-server of these tests' own on a free loopback port (stopped at the end of the session)."""
+    server = RedisServer(tmp_path_factory.mktemp("redis") / "redis.log")
+    yield server
+    server.kill()
+
+
 @pytest.fixture
-def redis_url():
-    """The local Redis, database 13 (never 0), emptied after the test."""
+def redis_url(private_redis):
+    """URL of the private Redis, emptied after each test."""
     import redis
 
-    client = redis.Redis.from_url(REDIS_URL)
-    client.ping()
-    yield REDIS_URL
+    yield private_redis.url
+    client = redis.Redis.from_url(private_redis.url)
     client.flushdb()
     client.close()

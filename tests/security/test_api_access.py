@@ -15,13 +15,10 @@ from sandgen.security.keystore import create_key, revoke_key
 from sandgen.security.reliability import record
 from services.api.app import create_app
 
-REDIS_URL = "redis://127.0.0.1:6379/13"
-
-
-def _settings(tmp_path, model_dir, **over) -> Settings:
+def _settings(tmp_path, model_dir, redis_url, **over) -> Settings:
     base = dict(database_url=f"sqlite:///{tmp_path / 'catalog.sqlite'}", celery_broker_url=None,
                 sandgen_data_dir=tmp_path, sandgen_embedded_worker=False, sandgen_model_dir=model_dir,
-                sandgen_require_keys=True, sandgen_redis_url=REDIS_URL)
+                sandgen_require_keys=True, sandgen_redis_url=redis_url)
     return Settings(**(base | over))
 
 
@@ -31,7 +28,7 @@ def make_client(tmp_path, tiny_model_dir, redis_url):
     made = []
 
     def make(**over):
-        settings = _settings(tmp_path, tiny_model_dir, **over)
+        settings = _settings(tmp_path, tiny_model_dir, redis_url, **over)
         upgrade(settings.catalog_url)
         client = TestClient(create_app(settings))
         client.__enter__()
@@ -161,9 +158,9 @@ def _closed_port() -> int:
         return s.getsockname()[1]  # closed again when the block ends: connections are refused
 
 
-def test_lost_database_gives_503_fast_never_a_hang(tmp_path, tiny_model_dir):
+def test_lost_database_gives_503_fast_never_a_hang(tmp_path, tiny_model_dir, redis_url):
     url = f"postgresql://postgres@127.0.0.1:{_closed_port()}/nowhere?connect_timeout=2"
-    settings = _settings(tmp_path, tiny_model_dir, database_url=url, celery_broker_url=REDIS_URL,
+    settings = _settings(tmp_path, tiny_model_dir, redis_url, database_url=url, celery_broker_url=redis_url,
                          sandgen_require_keys=False)  # service mode: the API starts without its database
     with TestClient(create_app(settings)) as client:
         for method, path, kw in [("get", "/grains", {}), ("get", "/stats", {}),

@@ -1,0 +1,68 @@
+"""The reconciler's pass on a real catalog and a real Redis broker (no worker): what it finds, what it
+re-sends, and that it waits for a second sighting before re-sending."""
+
+import pytest
+import redis
+
+from sandgen.catalog.db import engine_for, session_scope, upgrade
+from sandgen.catalog.jobs import create_generation_job
+from sandgen.catalog.models import Job, JobBatch
+from sandgen.config import Settings
+from sandgen.security.testing import RedisServer
+from services.worker.celery_app import make_celery
+from services.worker.reconcile import SUSPECTS_KEY, queued_batches, reconcile_once
+
+@pytest.fixture
+def setup(tmp_path):
+    broker = RedisServer(tmp_path / "redis.log")  # private: its control channel reaches no other worker
+    settings = Settings(database_url=f"sqlite:///{tmp_path / 'c.sqlite'}", celery_broker_url=broker.url,
+                        sandgen_data_dir=tmp_path, sandgen_reconcile_s=1.0)
+    upgrade(settings.catalog_url)
+    client = redis.Redis.from_url(broker.url)
+    app = make_celery(settings)
+    yield settings, app, client
+    app.close()
+    client.close()
+    broker.kill()
+    engine_for(settings.catalog_url).dispose()
+
+
+def _job(settings, statuses, job_status="running"):
+    with session_scope(settings) as s:
+        job = create_generation_job(s, 8 * len(statuses), {}, "m", 8, list(range(len(statuses))))
+        job.status = job_status
+        for i, status in enumerate(statuses):
+            s.get(JobBatch, (job.id, i)).status = status
+        return job.id
+
+
+def test_orphans_are_resent_on_the_second_pass_only(setup):
+    settings, app, client = setup
+    job = _job(settings, ["done", "pending", "running", "pending"])
+    app.send_task("sandgen.generate_batch", args=[job, 1], queue="generation")  # batch 1 is queued
+    app.send_task("sandgen.other_task", args=[job, 3], queue="generation")  # not a generation task
+    assert queued_batches(client, "generation") == {(job, 1)}
+
+    first = reconcile_once(settings, app, client)
+    assert first.unfinished == 3 and first.orphaned == [(job, 2), (job, 3)] and first.resent == []
+    assert client.scard(SUSPECTS_KEY) == 2
+
+    second = reconcile_once(settings, app, client)
+    assert second.resent == [(job, 2), (job, 3)]
+    assert queued_batches(client, "generation") == {(job, 1), (job, 2), (job, 3)}
+
+    third = reconcile_once(settings, app, client)
+    assert third.orphaned == [] and third.resent == [] and client.scard(SUSPECTS_KEY) == 0
+
+
+def test_batches_of_finished_jobs_and_fresh_orphans_are_left_alone(setup):
+    settings, app, client = setup
+    _job(settings, ["running", "pending"], job_status="failed")
+    live = _job(settings, ["pending"])
+    assert reconcile_once(settings, app, client).orphaned == [(live, 0)]
+    with session_scope(settings) as s:  # a worker picked it up meanwhile and finished it
+        s.get(JobBatch, (live, 0)).status = "done"
+        s.get(Job, live).status = "done"
+    result = reconcile_once(settings, app, client)
+    assert result.unfinished == 0 and result.resent == []
+    assert queued_batches(client, "generation") == set()
