@@ -1,6 +1,8 @@
-"""Service mode: a batch that keeps failing is retried with backoff by the Celery worker, then fails
-its job with the reason; a batch delivered twice stores its grains once."""
+"""Service mode with a real Celery worker: a batch that keeps failing is retried with backoff, then
+fails its job with the reason; a batch delivered twice stores its grains once; a finished job sends
+the assemblies waiting for its grains to the deposition queue."""
 
+import json
 import time
 
 import pytest
@@ -9,7 +11,7 @@ from sqlalchemy import func, select
 
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
-from sandgen.catalog.models import Grain, JobBatch
+from sandgen.catalog.models import Assembly, Grain, JobBatch
 from sandgen.runtime.pipeline import batch_seed
 from services.worker.dispatch import CeleryDispatcher
 
@@ -68,3 +70,27 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
     _wait_broker_drained(settings)  # the duplicate delivery has run (and been acknowledged) too
     with session_scope(settings) as s:
         assert s.execute(select(func.count()).select_from(Grain).where(Grain.job_id == twice)).scalar_one() == 6
+
+
+@pytest.mark.parametrize("deployment", ["service"], indirect=True)
+def test_finished_job_releases_the_assemblies_waiting_for_it(deployment):
+    """The batch that finishes a job sends `sandgen.deposit_assembly` to the deposition queue."""
+    import redis
+
+    settings, client = deployment.settings, deployment.client
+    job_id = _job(settings, 3)
+    with session_scope(settings) as s:
+        waiting = Assembly(status="waiting_for_grains", params={}, generation_job_id=job_id)
+        s.add(waiting)
+        s.flush()
+        assembly_id = waiting.id
+    r = redis.Redis.from_url(settings.celery_broker_url)
+    assert r.llen(settings.sandgen_deposition_queue) == 0
+    CeleryDispatcher(settings).submit_generation(job_id)
+    assert _wait(client, job_id).status == "done"
+    deadline = time.monotonic() + 30
+    while r.llen(settings.sandgen_deposition_queue) == 0 and time.monotonic() < deadline:
+        time.sleep(0.2)
+    messages = [json.loads(m) for m in r.lrange(settings.sandgen_deposition_queue, 0, -1)]
+    assert [(m["headers"]["task"], m["headers"]["argsrepr"]) for m in messages] == [
+        ("sandgen.deposit_assembly", repr([assembly_id]))]
