@@ -171,6 +171,11 @@ def train_autoencoder(
         "val_size_ratio": val_eval["size_ratio"],
         "reconstruction": reconstruction_sizes(model, points, feats, scale),
     }
+    # decoder size calibration: a Chamfer-trained decoder pulls extreme points in, so its grains
+    # come out small in D by a factor measured here on the training grains; sizes in mm are
+    # divided by it (C, F, E are scale-free and unaffected)
+    size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
-                n_points=n, training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
+                size_correction=size_correction, n_points=n,
+                training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
     return block

@@ -19,17 +19,19 @@ def set_threads(threads: int) -> None:
 
 
 class EMA:
-    """Exponential moving average of a module's parameters: ema = decay * ema + (1 - decay) * p."""
+    """Exponential moving average of a module's parameters: ema = d * ema + (1 - d) * p, with
+    d = min(decay, (1 + step) / (10 + step)) so that short runs are not dominated by the initial weights."""
 
     def __init__(self, module: nn.Module, decay: float):
         self.decay = decay
         self.shadow = {k: v.detach().clone() for k, v in module.state_dict().items()}
 
     @torch.no_grad()
-    def update(self, module: nn.Module) -> None:
+    def update(self, module: nn.Module, step: int) -> None:
+        d = min(self.decay, (1.0 + step) / (10.0 + step))
         for k, v in module.state_dict().items():
             if v.is_floating_point():
-                self.shadow[k].mul_(self.decay).add_(v.detach(), alpha=1.0 - self.decay)
+                self.shadow[k].mul_(d).add_(v.detach(), alpha=1.0 - d)
             else:
                 self.shadow[k].copy_(v)
 

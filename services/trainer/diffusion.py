@@ -126,7 +126,7 @@ def train_diffusion(
         opt.zero_grad()
         loss.backward()
         opt.step()
-        ema.update(net)
+        ema.update(net, step)
         step += 1
         bar.update(1)
         window.append((float(loss), float(losses["mse"].mean()), float(losses["vb"].mean())))

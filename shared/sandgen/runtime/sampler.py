@@ -106,10 +106,14 @@ class Sampler:
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
 
     def decode_mm(self, latents: np.ndarray, batch_size: int = 512) -> np.ndarray:
-        """(n, 784) latents -> (n, n_points, 3) float32 points in mm."""
+        """(n, 784) latents -> (n, n_points, 3) float32 points in mm.
+
+        Model units times scale_mm, times the decoder size calibration `size_correction` of the
+        card (1 / the median D ratio of the decoder's reconstructions of the training grains).
+        """
         parts = [self.decode(torch.from_numpy(latents[i : i + batch_size])).numpy() for i in range(0, len(latents), batch_size)]
         pts = np.concatenate(parts) if parts else np.zeros((0, self.card["n_points"], 3), np.float32)
-        return (pts * self.card["scale_mm"]).astype(np.float32)
+        return (pts * (self.card["scale_mm"] * self.card.get("size_correction", 1.0))).astype(np.float32)
 
     def sample(self, n: int, seed: int, steps: int | None = None, sampler: str | None = None,
                batch_size: int = 128, progress: bool = False) -> np.ndarray:

@@ -1,0 +1,45 @@
+"""Session fixtures shared by every test area.
+
+grain_folder
+    A grain folder (sandgen.data.folder format) of 48 synthetic F50-like grains, seed 1, written
+    once per session by the geometry area's generator (sandgen.data.synth). Read-only: copy it
+    before changing anything in it.
+tiny_model_dir
+    A complete model directory (model.json, autoencoder.pt, denoiser.pt, decoder.onnx,
+    denoiser.onnx, node2vec.npy) trained on grain_folder with the `tiny` preset (2 autoencoder
+    epochs, 30 diffusion steps) and exported to ONNX, in seconds. Its grains are not realistic;
+    it exercises every code path of sampling, decoding, meshing and storage. Default sampler DDIM,
+    10 steps. Read-only: copy it before changing anything in it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def grain_folder(tmp_path_factory) -> Path:
+    from sandgen.data.folder import write_grain_folder
+    from sandgen.data.synth import synth_grains
+
+    out = tmp_path_factory.mktemp("grains") / "synthetic"
+    verts, faces = synth_grains(48, seed=1)
+    write_grain_folder(out, [f"grain_{i:05d}" for i in range(len(verts))], [(v, faces) for v in verts],
+                       {"kind": "synthetic", "seed": 1})
+    return out
+
+
+@pytest.fixture(scope="session")
+def tiny_model_dir(grain_folder, tmp_path_factory) -> Path:
+    from services.trainer.autoencoder import train_autoencoder
+    from services.trainer.diffusion import train_diffusion
+    from services.trainer.export import export_model
+
+    root = tmp_path_factory.mktemp("tiny_model")
+    model_dir, run_dir = root / "model", root / "runs"
+    train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=run_dir, progress=False)
+    train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=run_dir, progress=False)
+    export_model(model_dir)
+    return model_dir

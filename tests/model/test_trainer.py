@@ -1,0 +1,59 @@
+"""Training runs: resumable, checked against their data set, every preset runs."""
+
+import shutil
+
+import numpy as np
+import pytest
+import torch
+
+from sandgen.data.folder import load_points
+from sandgen.model.card import read_card
+from services.trainer.autoencoder import CHECKPOINT as AE_CKPT, train_autoencoder
+from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, encode_grains, train_diffusion
+
+
+def test_autoencoder_run_resumes_where_it_stopped(grain_folder, tiny_model_dir, tmp_path):
+    model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
+    model_dir.mkdir()
+    shutil.copy(tiny_model_dir / "node2vec.npy", model_dir)  # the cached template features are reused
+    first = train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=run_dir, epochs=1, progress=False)
+    assert first["epochs"] == 1
+    second = train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=run_dir, epochs=2, progress=False)
+    assert second["epochs"] == 2
+    ckpt = torch.load(run_dir / AE_CKPT, weights_only=False)
+    assert [h["epoch"] for h in ckpt["history"]] == [1, 2]
+    card = read_card(model_dir)
+    assert card["training"]["autoencoder"]["train_clouds"] == round(0.8 * 96)
+    np.testing.assert_array_equal(np.load(model_dir / "node2vec.npy"), np.load(tiny_model_dir / "node2vec.npy"))
+
+
+def test_diffusion_run_resumes_and_checks_its_data(grain_folder, tiny_model_dir, tmp_path):
+    model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
+    shutil.copytree(tiny_model_dir, model_dir)
+    train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=run_dir, steps=4, checkpoint_every=2, progress=False)
+    block = train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=run_dir, steps=6, checkpoint_every=2, progress=False)
+    ckpt = torch.load(run_dir / DIFF_CKPT, weights_only=False)
+    assert block["steps"] == 6 and [h["step"] for h in ckpt["history"]] == [2, 4, 6]
+    card = read_card(model_dir)
+    z = encode_grains(model_dir, load_points(grain_folder))
+    assert z.shape == (48, 784)
+    mean = np.load(model_dir / card["latent_mean"])
+    np.testing.assert_allclose(mean, z.mean(axis=0), rtol=1e-5, atol=1e-7)
+    assert card["latent_std"] == pytest.approx(float((z - mean).std()), rel=1e-5)
+    other = tmp_path / "other"
+    shutil.copytree(grain_folder, other)
+    (other / "grains" / "grain_00000.ply").unlink()
+    shutil.copy(other / "grains" / "grain_00001.ply", other / "grains" / "grain_00000.ply")
+    with pytest.raises(ValueError, match="not the data set"):
+        train_diffusion(other, model_dir, preset="tiny", run_dir=tmp_path / "r2", steps=1, progress=False)
+
+
+def test_paper_preset_runs_a_few_steps(grain_folder, tiny_model_dir, tmp_path):
+    model_dir = tmp_path / "model"
+    shutil.copytree(tiny_model_dir, model_dir)
+    block = train_diffusion(grain_folder, model_dir, preset="paper", run_dir=tmp_path / "runs", steps=2,
+                            batch_size=4, checkpoint_every=1, progress=False)
+    assert block["steps"] == 2 and np.isfinite(block["final_loss"])
+    card = read_card(model_dir)
+    assert card["preset"] == "paper" and card["denoiser"]["kind"] == "unet"
+    assert block["parameters"] > 5_000_000

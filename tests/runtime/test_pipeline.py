@@ -1,0 +1,63 @@
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from sandgen.cli import app
+from sandgen.data.folder import read_grain_folder
+from sandgen.runtime import load_sampler
+from sandgen.runtime.pipeline import batch_seed, make_grains
+
+runner = CliRunner()
+
+
+def test_batch_seeds_are_deterministic_and_distinct():
+    seeds = [batch_seed(42, i) for i in range(100)]
+    assert seeds == [batch_seed(42, i) for i in range(100)]
+    assert len(set(seeds)) == 100 and batch_seed(43, 0) != seeds[0]
+    assert all(0 <= s < 2**32 for s in seeds)
+    with pytest.raises(ValueError):
+        batch_seed(-1, 0)
+
+
+def test_make_grains_meshes_and_measures(tiny_model_dir):
+    sampler = load_sampler(tiny_model_dir, "onnx")
+    grains = make_grains(sampler, 5, seed=3, steps=5)
+    assert [g.sample_index for g in grains] == list(range(5))
+    for g in grains:
+        assert g.outcome in ("ball_pivoting", "repaired")
+        assert g.points.shape == (600, 3) and g.faces.shape[1] == 3
+        assert g.metrics["D"] > 0 and abs(g.metrics["C"] + g.metrics["F"] + g.metrics["E"] - 1) < 1e-6
+    again = make_grains(None, 5, seed=3, steps=5, model_dir=tiny_model_dir, backend="torch")
+    assert np.allclose([g.metrics["D"] for g in grains], [g.metrics["D"] for g in again], rtol=1e-4)
+
+
+def test_generate_writes_a_grain_folder(tiny_model_dir, tmp_path):
+    out = tmp_path / "gen"
+    res = runner.invoke(app, ["generate", "--n", "6", "--seed", "2", "--steps", "4", "--sampler", "respaced",
+                              "--model", str(tiny_model_dir), "--out", str(out), "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)
+    assert doc["count"] == 6 and doc["sampler"] == "respaced" and doc["steps"] == 4 and doc["backend"] == "onnx"
+    folder = read_grain_folder(out)
+    assert folder.meta["kind"] == "generated" and len(folder.names) == 6
+    assert [r["sample_index"] for r in folder.manifest] == list(range(6))
+    assert doc["size"]["mean"] == pytest.approx(np.mean([r["D"] for r in folder.manifest]))
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--n", "0"], "--n"),
+    (["--n", "2", "--sampler", "euler"], "sampler"),
+    (["--n", "2", "--steps", "5000"], "--steps"),
+    (["--n", "2", "--backend", "tpu"], "backend"),
+])
+def test_generate_rejects_bad_input(tiny_model_dir, tmp_path, args, message):
+    res = runner.invoke(app, ["generate", *args, "--model", str(tiny_model_dir), "--out", str(tmp_path / "g")])
+    assert res.exit_code == 2 and message in res.output
+    assert not (tmp_path / "g").exists()
+
+
+def test_generate_without_a_model_is_a_clear_error(tmp_path):
+    res = runner.invoke(app, ["generate", "--n", "2", "--model", str(tmp_path / "none"), "--out", str(tmp_path / "g")])
+    assert res.exit_code == 2 and "not a trained model directory" in res.output
