@@ -28,7 +28,20 @@ def serve(
         typer.echo("note: only one of DATABASE_URL / CELERY_BROKER_URL is set; "
                    + ("jobs run in the embedded worker" if settings.embedded else "the catalog is the SQLite file"),
                    err=True)
+    typer.echo(f"sandgen serve: {describe_mode(settings)}", err=True)
     run(settings, host or settings.sandgen_host, port or settings.sandgen_port)
+
+
+def describe_mode(settings) -> str:
+    """One line naming the mode, the catalog and the broker (passwords hidden)."""
+    from sqlalchemy.engine import make_url
+
+    catalog = make_url(settings.catalog_url).render_as_string(hide_password=True)
+    if settings.embedded:
+        worker = "in-process worker" if settings.sandgen_embedded_worker else "no worker"
+        return f"embedded mode, catalog {catalog}, {worker}"
+    broker = make_url(settings.celery_broker_url).render_as_string(hide_password=True)
+    return f"service mode, catalog {catalog}, broker {broker}"
 
 
 def worker(
