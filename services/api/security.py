@@ -6,13 +6,14 @@
 - `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
   its grains against the key's queue cap (429 with the figures when over).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
-  reads (when configured), trusted hosts, CORS, the body-size limit (413), and 503 (never a hang or a
-  500) when the catalog database cannot be reached.
+  reads (when configured), trusted hosts, CORS, the body-size limit (413), JSON-safe 422s, and 503
+  (never a hang or a 500) when the catalog database cannot be reached.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 from typing import Annotated, Callable
 
 from fastapi import Depends, FastAPI, HTTPException, Request
@@ -173,6 +174,24 @@ class BodySizeLimit:
         await JSONResponse({"detail": detail}, status_code=status, headers={"Connection": "close"})(scope, receive, send)
 
 
+def _json_safe(value):
+    """Non-finite floats as strings (a request may carry NaN; strict JSON cannot say it back)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    return value
+
+
+def _invalid_request(request: Request, exc: Exception) -> JSONResponse:
+    """FastAPI's 422, with the offending inputs made JSON-safe (`{"n": NaN}` gave a 500 otherwise)."""
+    from fastapi.encoders import jsonable_encoder
+
+    return JSONResponse({"detail": _json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+
+
 def _database_unavailable(request: Request, exc: Exception) -> JSONResponse:
     log.warning("catalog database unavailable on %s %s: %s", request.method, request.url.path, exc)
     return JSONResponse({"detail": "the catalog database is unavailable; retry later"}, status_code=503,
@@ -226,8 +245,11 @@ def install_security(app: FastAPI, settings: Settings) -> None:
 
     app.router.dependencies.append(Depends(read_access))
     _document_responses(app, settings)
+    from fastapi.exceptions import RequestValidationError
+
     for error in (sa_exc.OperationalError, sa_exc.InterfaceError, sa_exc.TimeoutError):
         app.add_exception_handler(error, _database_unavailable)
+    app.add_exception_handler(RequestValidationError, _invalid_request)
     # Middleware added last runs first: hosts are checked before CORS and the body is read.
     app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes)
     origins = policy.split_csv(settings.sandgen_cors_origins)

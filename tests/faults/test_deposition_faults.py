@@ -1,9 +1,12 @@
 """A deposition that fails or whose Blender process dies mid-pour: the assembly is failed with its
 reason, the catalog's grains stay, and the same request poured again succeeds."""
 
+import io
 import os
+import re
 import signal
 import time
+import zipfile
 from pathlib import Path
 
 import httpx
@@ -16,6 +19,7 @@ from sandgen.security.reliability import record
 
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(420)]
 SEEDED = 300
+SAFE_MEMBER = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.-]*)*")
 REQUEST = {"container": {"diameter_mm": 0.8, "height_mm": 0.8}, "seed": 5, "format": "stl"}
 
 
@@ -117,6 +121,9 @@ def test_blender_killed_mid_pour_then_retried(seeded):
                        "retry_error": (done.get("error") or "")[:200]})
         assert done["status"] == "done", done
         assert bundle.status_code == 200 and bundle.content[:2] == b"PK"
+        names = zipfile.ZipFile(io.BytesIO(bundle.content)).namelist()
+        unsafe = [n for n in names if not SAFE_MEMBER.fullmatch(n) or ".." in n.split("/") or n.startswith("/")]
+        assert names and not unsafe, unsafe
         assert _grains(cluster) == SEEDED
     finally:
         worker.stop()
