@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import atexit
 import os
 import signal
 import socket
@@ -31,14 +32,47 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+_RUNNING: set["ManagedProcess"] = set()
+
+
+def _libc_prctl():
+    try:
+        import ctypes
+
+        return ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+
+_PRCTL = _libc_prctl() if sys.platform == "linux" else None  # resolved here, not in the forked child
+
+
+def _die_with_parent() -> None:
+    """In the child before exec: SIGTERM when the thread that started it dies (PR_SET_PDEATHSIG),
+    so a killed test or bench run leaves no server or worker behind."""
+    _PRCTL(1, signal.SIGTERM)
+
+
+@atexit.register
+def _stop_all() -> None:
+    for proc in list(_RUNNING):
+        proc.stop(timeout=10)
+
+
 class ManagedProcess:
-    """A child process started with a given environment, stopped with SIGTERM then SIGKILL."""
+    """A child process started with a given environment, stopped with SIGTERM then SIGKILL.
+
+    Start it from the main thread: it is also sent SIGTERM when the starting thread dies, and
+    stopped at interpreter exit.
+    """
 
     def __init__(self, args: list[str], env: dict[str, str], log_path: Path | None = None):
         self.args, self.log_path = args, log_path
         self._log = open(log_path, "ab") if log_path else subprocess.DEVNULL
         self.proc = subprocess.Popen(args, env={**os.environ, **env}, stdout=self._log, stderr=subprocess.STDOUT,
-                                     start_new_session=True)
+                                     start_new_session=True,
+                                     preexec_fn=_die_with_parent if _PRCTL is not None else None)
+        _RUNNING.add(self)
 
     @property
     def pid(self) -> int:
@@ -62,8 +96,9 @@ class ManagedProcess:
             except subprocess.TimeoutExpired:
                 os.killpg(self.proc.pid, signal.SIGKILL)
                 self.proc.wait(timeout=10)
-        if self._log is not subprocess.DEVNULL:
+        if self._log is not subprocess.DEVNULL and not self._log.closed:
             self._log.close()
+        _RUNNING.discard(self)
         return self.proc.returncode
 
     def __enter__(self) -> "ManagedProcess":

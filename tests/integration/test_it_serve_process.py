@@ -50,3 +50,33 @@ def test_sigterm_stops_the_server_and_its_worker(tmp_path, tiny_model_dir):
     assert code in (0, -15) and "Application shutdown complete" in server.log_tail(), (code, server.log_tail())
     time.sleep(0.5)
     assert not [pid for pid in children if _alive(pid)]
+
+
+def test_a_server_dies_with_the_process_that_started_it(tmp_path):
+    """A test or bench run killed outright leaves no `sandgen serve` behind."""
+    import subprocess
+    import sys
+
+    script = (
+        "import os\n"
+        "from sandgen.config import Settings\n"
+        "from services.api.server import ApiServer\n"
+        f"s = Settings(database_url=None, celery_broker_url=None, sandgen_data_dir={str(tmp_path)!r},"
+        " sandgen_embedded_worker=False)\n"
+        "print(ApiServer(s).pid, flush=True)\n"
+        "os._exit(0)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=True)
+    pid = int(out.stdout.strip().splitlines()[-1])
+    deadline = time.monotonic() + 20
+    while _alive_or_zombie(pid) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not _alive_or_zombie(pid)
+
+
+def _alive_or_zombie(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+        return True
+    except ProcessLookupError:
+        return False
