@@ -10,6 +10,9 @@ import typer
 from sandgen.cliutil import emit, fail, progress_enabled
 
 RANGE_A = (0.1225, 0.14)
+# Solid fraction the bench sizes its containers by: measured in 1.4 mm cylinders filled to 0.6-0.7 mm
+# (porosity about 0.5 with the wall and floor layers), so that the pours hold about the asked counts.
+BENCH_SOLID_FRACTION = 0.5
 
 
 def _range(value: tuple[float, float] | None) -> tuple[float, float] | None:
@@ -128,8 +131,9 @@ def bench_assembly(
 ) -> None:
     """Wall time and grains per second of a ~250-grain pour and of a range-A pour (~1,600 grains).
 
-    Both pours use a 1.4 mm cylinder whose height is chosen so that the expected grain count (container
-    volume x 0.6 / mean grain volume of the selection) is the asked count; the report gives it.
+    Both pours use a 1.4 mm cylinder whose height is chosen so that container volume x 0.5 (the
+    measured solid fraction) / mean grain volume of the selection is the asked count; the report
+    gives the height, the selection's expected count and the grains poured.
     """
     import math
     import os
@@ -172,7 +176,7 @@ def bench_assembly(
         if not mask.any():
             fail(f"no grain of {reference} matches {name}")
         radius = 0.7
-        height = count * float(vol[mask].mean()) / (SOLID_FRACTION_ESTIMATE * math.pi * radius ** 2)
+        height = count * float(vol[mask].mean()) / (BENCH_SOLID_FRACTION * math.pi * radius ** 2)
         container = Container(diameter_mm=2 * radius, height_mm=round(height, 4))
         try:
             pool, expected, _ = reference_pool(reference, flt, container.volume_mm3, seed)
