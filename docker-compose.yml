@@ -3,6 +3,8 @@
 #   docker compose up -d                 # catalog service on http://localhost:8000
 #   docker compose run --rm api sandgen keys create --name me --scopes generate,assemble,read
 #   docker compose --profile train run --rm trainer
+#     (writes /data/models/f50-cpu on the sandgen-data volume; serve it with
+#      SANDGEN_MODEL_DIR=/data/models/f50-cpu, the shipped model stays the default)
 x-sandgen: &sandgen
   build: .
   image: sandgen:latest
