@@ -1,12 +1,13 @@
-"""Service-mode reconciler: re-send the batches the catalog shows unfinished that nothing will run.
+"""Service-mode reconciler: re-send the work the catalog shows unfinished that nothing will run.
 
 The catalog is the source of truth; the broker can lose work: a Redis restarted without persistence
 drops its queues, and a worker killed outright leaves its message unacknowledged for the visibility
 timeout (an hour). Every `SANDGEN_RECONCILE_S` seconds one worker of the cluster (a Redis lock)
-compares the catalog's pending and running batches of unfinished jobs with what the broker queue
-holds and what the live workers hold (active, reserved, scheduled). A batch found orphaned in two
-passes in a row is sent again. Re-sending is safe: a batch's grains are inserted once
-(services.worker.generation.run_batch is idempotent), so a late duplicate delivery writes nothing.
+compares the catalog's unfinished work (pending and running batches of unfinished jobs; assemblies
+queued, released by their generation job, or lost mid-pour) with what the broker queues hold and
+what the live workers hold (active, reserved, scheduled). Work found orphaned in two passes in a row
+is sent again. Re-sending is safe: a batch's grains are inserted once (run_batch is idempotent) and
+run_assembly skips an assembly that is done or being poured, so a late duplicate writes nothing.
 
 Every Celery worker runs the loop in a thread started on `worker_ready` (this module is among the
 Celery app's included modules).
@@ -19,6 +20,7 @@ import json
 import logging
 import threading
 from dataclasses import dataclass, field
+from datetime import timedelta
 
 from sqlalchemy import select
 
@@ -28,47 +30,52 @@ from sandgen.config import Settings
 
 log = logging.getLogger("sandgen.reconcile")
 
-TASK = "sandgen.generate_batch"
+GENERATE = "sandgen.generate_batch"
+DEPOSIT = "sandgen.deposit_assembly"
 LOCK_KEY = "sandgen:reconcile:lock"
 SUSPECTS_KEY = "sandgen:reconcile:suspects"
 INSPECT_TIMEOUT_S = 1.0
 
-BatchKey = tuple[str, int]
+#: A unit of work: ("sandgen.generate_batch", job_id, batch_index) or ("sandgen.deposit_assembly", assembly_id).
+WorkKey = tuple
 
 
 @dataclass
 class PassResult:
-    """One reconciler pass: batches unfinished in the catalog, orphaned now, and re-sent."""
+    """One reconciler pass: work unfinished in the catalog, orphaned now, and re-sent."""
 
     unfinished: int = 0
-    orphaned: list[BatchKey] = field(default_factory=list)
-    resent: list[BatchKey] = field(default_factory=list)
+    orphaned: list[WorkKey] = field(default_factory=list)
+    resent: list[WorkKey] = field(default_factory=list)
     workers_answering: int = 0
 
 
-def _batch_of(args) -> BatchKey | None:
+def _work_of(task: str | None, args) -> WorkKey | None:
+    """The work key of a task's name and arguments (a list, or Celery's argsrepr string)."""
     if isinstance(args, str):  # argsrepr "['job', 3]"
         try:
             args = json.loads(args.replace("'", '"'))
         except ValueError:
             return None
-    if isinstance(args, (list, tuple)) and len(args) == 2:
-        return str(args[0]), int(args[1])
+    if not isinstance(args, (list, tuple)):
+        return None
+    if task == GENERATE and len(args) == 2:
+        return (GENERATE, str(args[0]), int(args[1]))
+    if task == DEPOSIT and len(args) == 1:
+        return (DEPOSIT, str(args[0]))
     return None
 
 
-def queued_batches(redis_client, queue: str) -> set[BatchKey]:
-    """(job_id, batch_index) of the generation tasks waiting in a kombu Redis queue (a list of JSON messages)."""
-    found: set[BatchKey] = set()
+def queued_work(redis_client, queue: str) -> set[WorkKey]:
+    """Work keys of the sandgen tasks waiting in a kombu Redis queue (a list of JSON messages)."""
+    found: set[WorkKey] = set()
     for raw in redis_client.lrange(queue, 0, -1):
         try:
             message = json.loads(raw)
-            if message.get("headers", {}).get("task") != TASK:
-                continue
             body = message["body"]
             if message.get("properties", {}).get("body_encoding") == "base64":
                 body = base64.b64decode(body)
-            key = _batch_of(json.loads(body)[0])
+            key = _work_of(message.get("headers", {}).get("task"), json.loads(body)[0])
         except (ValueError, KeyError, TypeError, IndexError):
             continue
         if key is not None:
@@ -76,57 +83,67 @@ def queued_batches(redis_client, queue: str) -> set[BatchKey]:
     return found
 
 
-def held_batches(celery_app, timeout: float = INSPECT_TIMEOUT_S) -> tuple[set[BatchKey], int]:
-    """Batches the live workers hold (active, reserved, scheduled), and how many workers answered."""
+def held_work(celery_app, timeout: float = INSPECT_TIMEOUT_S) -> tuple[set[WorkKey], int]:
+    """Work the live workers hold (active, reserved, scheduled), and how many workers answered."""
     inspect = celery_app.control.inspect(timeout=timeout)
-    held: set[BatchKey] = set()
+    held: set[WorkKey] = set()
     workers: set[str] = set()
     for method in (inspect.active, inspect.reserved, inspect.scheduled):
         for worker, tasks in (method() or {}).items():
             workers.add(worker)
             for task in tasks or []:
                 request = task.get("request", task)  # scheduled entries wrap the request
-                if request.get("name") == TASK:
-                    key = _batch_of(request.get("args"))
-                    if key is not None:
-                        held.add(key)
+                key = _work_of(request.get("name"), request.get("args"))
+                if key is not None:
+                    held.add(key)
     return held, len(workers)
 
 
-def unfinished_batches(settings: Settings) -> set[BatchKey]:
-    """Pending and running batches of queued or running jobs, from the catalog."""
+def unfinished_work(settings: Settings) -> set[WorkKey]:
+    """From the catalog: pending and running batches of queued or running jobs; assemblies queued,
+    waiting for a job that has finished, or running without an update for STALE_RUNNING_S (lost)."""
+    from sandgen.assembly.job import STALE_RUNNING_S
+    from sandgen.catalog.models import Assembly, utcnow
+
     with session_scope(settings) as s:
-        rows = s.execute(
+        batches = s.execute(
             select(JobBatch.job_id, JobBatch.batch_index).join(Job, Job.id == JobBatch.job_id)
             .where(JobBatch.status.in_(("pending", "running")), Job.status.in_(("queued", "running")))
         ).all()
-    return {(r.job_id, r.batch_index) for r in rows}
+        released = select(Assembly.id).join(Job, Job.id == Assembly.generation_job_id).where(
+            Assembly.status == "waiting_for_grains", Job.status.in_(("done", "failed")))
+        lost = select(Assembly.id).where(Assembly.status == "running",
+                                         Assembly.updated_at < utcnow() - timedelta(seconds=STALE_RUNNING_S))
+        queued = select(Assembly.id).where(Assembly.status == "queued")
+        assemblies = s.execute(queued.union(released, lost)).scalars().all()
+    return {(GENERATE, r.job_id, r.batch_index) for r in batches} | {(DEPOSIT, a) for a in assemblies}
 
 
 def reconcile_once(settings: Settings, celery_app, redis_client) -> PassResult:
-    """One pass: find orphaned batches, re-send those already suspected by the previous pass.
+    """One pass: find orphaned work, re-send what the previous pass already found orphaned.
 
     Suspects live in Redis (with a TTL of three intervals), so passes run by different workers agree.
     """
     result = PassResult()
-    unfinished = unfinished_batches(settings)
+    unfinished = unfinished_work(settings)
     result.unfinished = len(unfinished)
-    held, result.workers_answering = held_batches(celery_app)
-    queued = queued_batches(redis_client, settings.sandgen_generation_queue)
+    held, result.workers_answering = held_work(celery_app)
+    queues = {GENERATE: settings.sandgen_generation_queue, DEPOSIT: settings.sandgen_deposition_queue}
+    queued = set().union(*(queued_work(redis_client, q) for q in set(queues.values())))
     orphaned = unfinished - held - queued
     result.orphaned = sorted(orphaned)
-    previous = {_batch_of(json.loads(m)) for m in redis_client.smembers(SUSPECTS_KEY)}
+    previous = {tuple(json.loads(m)) for m in redis_client.smembers(SUSPECTS_KEY)}
     pipe = redis_client.pipeline()
     pipe.delete(SUSPECTS_KEY)
     if orphaned:
         pipe.sadd(SUSPECTS_KEY, *[json.dumps(list(k)) for k in orphaned])
         pipe.pexpire(SUSPECTS_KEY, int(3000 * settings.sandgen_reconcile_s) + 5000)
     pipe.execute()
-    for job_id, index in sorted(orphaned & previous):
-        celery_app.send_task(TASK, args=[job_id, index], queue=settings.sandgen_generation_queue)
-        result.resent.append((job_id, index))
+    for key in sorted(orphaned & previous):
+        celery_app.send_task(key[0], args=list(key[1:]), queue=queues[key[0]])
+        result.resent.append(key)
     if result.resent:
-        log.warning("re-sent %d orphaned batches: %s", len(result.resent), result.resent[:10])
+        log.warning("re-sent %d orphaned tasks: %s", len(result.resent), result.resent[:10])
     return result
 
 
