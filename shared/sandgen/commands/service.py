@@ -29,7 +29,8 @@ def serve(
                    + ("jobs run in the embedded worker" if settings.embedded else "the catalog is the SQLite file"),
                    err=True)
     typer.echo(f"sandgen serve: {describe_mode(settings)}", err=True)
-    run(settings, host or settings.sandgen_host, port or settings.sandgen_port)
+    settings.sandgen_host = host or settings.sandgen_host  # the bind address decides if keys are required
+    run(settings, settings.sandgen_host, port or settings.sandgen_port)
 
 
 def describe_mode(settings) -> str:

@@ -2,9 +2,20 @@
 
 from __future__ import annotations
 
+import ipaddress
+
 from sandgen.config import Settings
 
-LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
+
+
+def is_loopback(host: str) -> bool:
+    """True for `localhost` and loopback addresses (127.0.0.0/8, ::1); False for anything else."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
 
 
 def keys_required(settings: Settings) -> bool:
@@ -15,7 +26,7 @@ def keys_required(settings: Settings) -> bool:
     """
     if settings.sandgen_require_keys is not None:
         return settings.sandgen_require_keys
-    return not (settings.embedded and settings.sandgen_host in LOOPBACK_HOSTS)
+    return not (settings.embedded and is_loopback(settings.sandgen_host))
 
 
 def reads_keyed(settings: Settings) -> bool:
