@@ -12,8 +12,8 @@ def generate_batch(self, job_id: str, batch_index: int) -> int | None:
     """Generate, mesh, measure and insert one batch of a job (idempotent on (job, batch)).
 
     Retries with exponential backoff (SANDGEN_RETRY_BACKOFF_S * 2**retry, SANDGEN_TASK_RETRIES times);
-    the last failure fails the batch and the job. When this batch finishes its job, the assemblies
-    waiting for the job's grains are sent to the deposition queue.
+    the last failure fails the batch and the job. When this batch finishes its job (done or failed),
+    the assemblies waiting for the job's grains are sent to the deposition queue.
     """
     settings = Settings()
     try:
@@ -24,6 +24,8 @@ def generate_batch(self, job_id: str, batch_index: int) -> int | None:
         final = self.request.retries >= settings.sandgen_task_retries
         generation.record_failure(settings, job_id, batch_index, exc, final)
         if final:
+            if generation.job_finished(settings, job_id):  # waiting assemblies fail with the reason
+                dispatch.dispatcher_for(settings).release_waiting_assemblies(job_id)
             raise
         raise self.retry(exc=exc, countdown=settings.sandgen_retry_backoff_s * 2**self.request.retries,
                          max_retries=settings.sandgen_task_retries)

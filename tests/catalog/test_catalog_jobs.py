@@ -100,3 +100,28 @@ def test_stale_running_batches_are_requeued(catalog_settings):
         assert jobs.next_pending_batch(s) == (job_id, 0)
         assert jobs.requeue_stale(s) == [(job_id, 1)]
         assert s.get(JobBatch, (job_id, 1)).status == "pending"
+
+
+def test_assemblies_ready_to_run(catalog_settings):
+    from sandgen.catalog.models import Assembly
+
+    done_job, failed_job, running_job = (_job(catalog_settings, n=4, batch_size=4) for _ in range(3))
+    with session_scope(catalog_settings) as s:
+        s.get(Job, done_job).status = "done"
+        s.get(Job, failed_job).status = "failed"
+        s.get(Job, running_job).status = "running"
+        rows = {
+            "queued": Assembly(status="queued", params={}),
+            "after_done": Assembly(status="waiting_for_grains", params={}, generation_job_id=done_job),
+            "after_failed": Assembly(status="waiting_for_grains", params={}, generation_job_id=failed_job),
+            "still_waiting": Assembly(status="waiting_for_grains", params={}, generation_job_id=running_job),
+            "running": Assembly(status="running", params={}),
+            "finished": Assembly(status="done", params={}),
+        }
+        s.add_all(rows.values())
+        s.flush()
+        ids = {name: a.id for name, a in rows.items()}
+    with session_scope(catalog_settings) as s:
+        assert set(jobs.assemblies_ready(s)) == {ids["queued"], ids["after_done"], ids["after_failed"]}
+        assert jobs.assemblies_waiting_for(s, running_job) == [ids["still_waiting"]]
+        assert jobs.assemblies_waiting_for(s, done_job) == [ids["after_done"]]

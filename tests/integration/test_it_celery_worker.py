@@ -55,12 +55,14 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
     dispatcher = CeleryDispatcher(settings)
 
     broken = _job(settings, 5, model="vanished-model")  # accepted once, its model gone since
+    assembly_id = _waiting_assembly(settings, broken)
     dispatcher.submit_generation(broken)
     job = _wait(client, broken)
     assert job.status == "failed" and "unknown model" in job.error
     with session_scope(settings) as s:
         batch = s.get(JobBatch, (broken, 0))
         assert (batch.status, batch.attempts) == ("failed", settings.sandgen_task_retries + 1)
+    assert _deposition_messages(settings) == [("sandgen.deposit_assembly", repr([assembly_id]))]
 
     twice = _job(settings, 6)
     dispatcher.submit_generation(twice)
@@ -75,22 +77,29 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
 @pytest.mark.parametrize("deployment", ["service"], indirect=True)
 def test_finished_job_releases_the_assemblies_waiting_for_it(deployment):
     """The batch that finishes a job sends `sandgen.deposit_assembly` to the deposition queue."""
-    import redis
-
     settings, client = deployment.settings, deployment.client
     job_id = _job(settings, 3)
+    assembly_id = _waiting_assembly(settings, job_id)
+    CeleryDispatcher(settings).submit_generation(job_id)
+    assert _wait(client, job_id).status == "done"
+    assert _deposition_messages(settings) == [("sandgen.deposit_assembly", repr([assembly_id]))]
+
+
+def _waiting_assembly(settings, job_id) -> str:
     with session_scope(settings) as s:
         waiting = Assembly(status="waiting_for_grains", params={}, generation_job_id=job_id)
         s.add(waiting)
         s.flush()
-        assembly_id = waiting.id
+        return waiting.id
+
+
+def _deposition_messages(settings, timeout=30.0) -> list[tuple[str, str]]:
+    """(task, argsrepr) of the messages on the deposition queue (no deposition worker runs here)."""
+    import redis
+
     r = redis.Redis.from_url(settings.celery_broker_url)
-    assert r.llen(settings.sandgen_deposition_queue) == 0
-    CeleryDispatcher(settings).submit_generation(job_id)
-    assert _wait(client, job_id).status == "done"
-    deadline = time.monotonic() + 30
+    deadline = time.monotonic() + timeout
     while r.llen(settings.sandgen_deposition_queue) == 0 and time.monotonic() < deadline:
         time.sleep(0.2)
     messages = [json.loads(m) for m in r.lrange(settings.sandgen_deposition_queue, 0, -1)]
-    assert [(m["headers"]["task"], m["headers"]["argsrepr"]) for m in messages] == [
-        ("sandgen.deposit_assembly", repr([assembly_id]))]
+    return [(m["headers"]["task"], m["headers"]["argsrepr"]) for m in messages]

@@ -170,10 +170,11 @@ def requeue_stale(session: Session, older_than_s: float | None = None) -> list[t
 
 
 def assemblies_ready(session: Session) -> list[str]:
-    """Ids of assemblies to run: queued ones, and those waiting for a generation job that is done."""
+    """Ids of assemblies to run: queued ones, and those waiting for a generation job that has finished
+    (done: pour; failed: the assembly fails with the job's reason)."""
     queued = select(Assembly.id).where(Assembly.status == "queued")
     waiting = (select(Assembly.id).join(Job, Job.id == Assembly.generation_job_id)
-               .where(Assembly.status == "waiting_for_grains", Job.status == "done"))
+               .where(Assembly.status == "waiting_for_grains", Job.status.in_(("done", "failed"))))
     return list(session.execute(queued.union(waiting)).scalars().all())
 
 
