@@ -16,6 +16,7 @@ from sandgen.runtime.pipeline import make_grains
 from sandgen.runtime.sampler import load_sampler
 
 BATCH = 128
+CURVE_SUBSAMPLE = (128, 128)  # grains x points of the point-cloud metrics in the quality curve
 
 
 def paper_step_cost(threads: int, timing_steps: int = 3, seed: int = 0) -> dict:
@@ -50,7 +51,8 @@ def _curve_row(grains, reference, sampler_name: str, steps: int, per_grain: floa
     from sandgen.model.evaluation import compare_grains
 
     manifest = [g.metrics for g in grains]
-    res = compare_grains(manifest, [(g.vertices, g.faces) for g in grains], reference.manifest, reference.meshes, seed=seed)
+    res = compare_grains(manifest, [(g.vertices, g.faces) for g in grains], reference.manifest, reference.meshes,
+                         n_grains=CURVE_SUBSAMPLE[0], n_points=CURVE_SUBSAMPLE[1], seed=seed)
     means = ("C_mean", "F_mean", "E_mean")
     return {"sampler": sampler_name, "steps": steps, "per_grain_s": per_grain,
             "worst_size_gap": max(abs(v) for v in res["size_rel_diff"].values()),
@@ -94,7 +96,7 @@ def bench_sampling(model_dir: Path | None, reference_dir: Path, n: int = 512, ks
             grains = make_grains(sampler, n, seed, steps=k, sampler_name=name, progress=progress)
             curve.append(_curve_row(grains, reference, name, k, cost, seed))
     result = {"threads": threads, "paper": paper, "default": default, "ratio": paper["per_grain_s"] / default_cost,
-              "curve_grains": n, "reference_dir": str(reference_dir), "curve": curve, "suggested": suggest(curve)}
+              "curve_grains": n, "curve_point_cloud_subsample": list(CURVE_SUBSAMPLE), "reference_dir": str(reference_dir), "curve": curve, "suggested": suggest(curve)}
     if write_card:
         chosen = next(r for r in curve if (r["sampler"], r["steps"]) == (result["suggested"]["sampler"], result["suggested"]["steps"]))
         update_card(sampler.model_dir, sampling={"default_steps": result["suggested"]["steps"],
