@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from sqlalchemy.exc import OperationalError
+
 from sandgen.config import Settings
 from services.worker import dispatch, generation
 from services.worker.celery_app import app
@@ -22,7 +24,10 @@ def generate_batch(self, job_id: str, batch_index: int) -> int | None:
         return None  # the job was deleted: nothing to do
     except Exception as exc:
         final = self.request.retries >= settings.sandgen_task_retries
-        generation.record_failure(settings, job_id, batch_index, exc, final)
+        try:
+            generation.record_failure(settings, job_id, batch_index, exc, final)
+        except OperationalError:  # the catalog is unreachable too: retried below, else re-sent by the reconciler
+            pass
         if final:
             if generation.job_finished(settings, job_id):  # waiting assemblies fail with the reason
                 dispatch.dispatcher_for(settings).release_waiting_assemblies(job_id)

@@ -100,10 +100,13 @@ def test_postgres_unreachable_then_back(cluster):
         finally:
             cluster.proxy.restore()
         wait_for(_finished(cluster, job_id), 180, "the job to finish once the database is back")
+        log = worker.log_path.read_text(errors="replace")
+        retried = {"task_retries": log.count("retry: Retry in"), "reconciler_resends": log.count("re-sent ")}
         assert httpx.get(f"{api.url}/readyz", timeout=30).status_code == 200
         jobs = cluster.sql("SELECT count(*) FROM jobs")[0][0]
         _check_and_record(cluster, job_id, "postgres_unreachable", t0, refused_requests_s=round(answered_s, 2),
-                          jobs_in_catalog=jobs)
+                          jobs_in_catalog=jobs, **retried)
+        assert retried["task_retries"] + retried["reconciler_resends"] > 0  # the worker met the outage
         record("bad_input", name="requests_during_db_outage", tried=4, refused=4)
     finally:
         worker.stop()
