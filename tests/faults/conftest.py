@@ -8,7 +8,7 @@ from __future__ import annotations
 import os
 import signal
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import httpx
@@ -35,12 +35,14 @@ class Cluster:
     proxy: TcpProxy
     key: str
     logs: Path
+    started: list = field(default_factory=list)  # every process started, stopped at teardown whatever happens
 
     def worker(self, name: str, queues: str = "generation") -> CeleryWorker:
         """Start a Celery worker process and wait until it answers a ping."""
         from services.worker.celery_app import make_celery
 
         w = CeleryWorker(self.settings, queues=queues, log_path=self.logs / f"worker-{name}.log")
+        self.started.append(w)
         deadline = time.monotonic() + 90
         while time.monotonic() < deadline:
             if not w.alive():
@@ -58,7 +60,9 @@ class Cluster:
         raise RuntimeError(f"worker {name} not ready in 90 s:\n{w.log_tail()}")
 
     def api(self) -> ApiServer:
-        return ApiServer(self.settings, log_path=self.logs / "api.log")
+        server = ApiServer(self.settings, log_path=self.logs / "api.log")
+        self.started.append(server)
+        return server
 
     def headers(self) -> dict:
         return {"X-API-Key": self.key}
@@ -106,7 +110,12 @@ def cluster(tmp_path_factory, tiny_model_dir):
                 sandgen_require_keys=True, sandgen_rate_limit_per_minute=100_000)
             with session_scope(Settings(database_url=direct_url)) as s:
                 _, token = create_key(s, "faults", "generate,assemble,read", max_queued_grains=100_000)
-            yield Cluster(settings, direct_url, redis_server, proxy, token, logs)
+            cluster = Cluster(settings, direct_url, redis_server, proxy, token, logs)
+            try:
+                yield cluster
+            finally:
+                for process in cluster.started:
+                    process.stop(timeout=10)
     finally:
         proxy.close()
         redis_server.kill()

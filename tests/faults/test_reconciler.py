@@ -15,16 +15,18 @@ from services.worker.reconcile import DEPOSIT, GENERATE, SUSPECTS_KEY, queued_wo
 @pytest.fixture
 def setup(tmp_path):
     broker = RedisServer(tmp_path / "redis.log")  # private: its control channel reaches no other worker
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'c.sqlite'}", celery_broker_url=broker.url,
-                        sandgen_data_dir=tmp_path, sandgen_reconcile_s=1.0)
-    upgrade(settings.catalog_url)
-    client = redis.Redis.from_url(broker.url)
-    app = make_celery(settings)
-    yield settings, app, client
-    app.close()
-    client.close()
-    broker.kill()
-    engine_for(settings.catalog_url).dispose()
+    try:
+        settings = Settings(database_url=f"sqlite:///{tmp_path / 'c.sqlite'}", celery_broker_url=broker.url,
+                            sandgen_data_dir=tmp_path, sandgen_reconcile_s=1.0)
+        upgrade(settings.catalog_url)
+        client = redis.Redis.from_url(broker.url)
+        app = make_celery(settings)
+        yield settings, app, client
+        app.close()
+        client.close()
+        engine_for(settings.catalog_url).dispose()
+    finally:
+        broker.kill()
 
 
 def _job(settings, statuses, job_status="running"):

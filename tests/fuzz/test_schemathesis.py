@@ -18,7 +18,7 @@ import schemathesis
 from hypothesis import HealthCheck, given, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
-from sandgen.catalog.db import upgrade
+from sandgen.catalog.db import session_scope, upgrade
 from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres, seed_catalog
 from sandgen.config import Settings
 from sandgen.paths import REPO_ROOT
@@ -37,25 +37,25 @@ def served(tmp_path_factory, tiny_model_dir):
     """(base URL, API key) of a served API over a seeded scratch PostgreSQL catalog and a private Redis."""
     tmp = tmp_path_factory.mktemp("fuzz")
     broker = RedisServer(tmp / "redis.log")
-    with scratch_postgres("test_fuzz") as url:
-        settings = Settings(database_url=url, celery_broker_url=broker.url, sandgen_data_dir=tmp,
-                            sandgen_model_dir=tiny_model_dir, sandgen_require_keys=True,
-                            sandgen_rate_limit_per_minute=100_000)
-        upgrade(url)
-        seed_catalog(settings, ellipsoid_grains(40, seed=11), batch_size=16)
-        from sandgen.catalog.db import session_scope
-
-        with session_scope(settings) as s:
-            _, token = create_key(s, "fuzz", "admin", max_queued_grains=10**9)
-        server = ApiServer(settings, log_path=tmp / "api.log")
-        try:
-            yield server.url, token
-        finally:
-            server.stop()
-            broker.kill()
-            if CASES:
-                record("schemathesis", operations=len(CASES), cases=sum(CASES.values()),
-                       failures=sum(FAILURES.values()))
+    try:
+        with scratch_postgres("test_fuzz") as url:
+            settings = Settings(database_url=url, celery_broker_url=broker.url, sandgen_data_dir=tmp,
+                                sandgen_model_dir=tiny_model_dir, sandgen_require_keys=True,
+                                sandgen_rate_limit_per_minute=100_000)
+            upgrade(url)
+            seed_catalog(settings, ellipsoid_grains(40, seed=11), batch_size=16)
+            with session_scope(settings) as s:
+                _, token = create_key(s, "fuzz", "admin", max_queued_grains=10**9)
+            server = ApiServer(settings, log_path=tmp / "api.log")
+            try:
+                yield server.url, token
+            finally:
+                server.stop()
+    finally:
+        broker.kill()
+        if CASES:
+            record("schemathesis", operations=len(CASES), cases=sum(CASES.values()),
+                   failures=sum(FAILURES.values()))
 
 
 @pytest.fixture(scope="module")
