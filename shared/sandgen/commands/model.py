@@ -167,7 +167,7 @@ def compare_cmd(
             fail(f"{card} has no model.json")
         meta, _ = read_manifest(generated)
         update_card(card, evaluation={
-            "generated": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
+            "generation": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
             "reference": {"dir": str(reference), "count": res["reference"]["count"]},
             **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "ks",
                                    "point_cloud", "memorisation")}})
