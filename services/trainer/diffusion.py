@@ -87,6 +87,8 @@ def train_diffusion(
     lr = lr or dcfg["lr"]
     model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
     card = read_card(model_dir)
+    if "n_points" not in card:
+        raise FileNotFoundError(f"{model_dir} has no trained autoencoder (train it first)")
     points = load_points(data_dir)
     if card.get("dataset_hash") != preprocess.dataset_hash(points):
         raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
