@@ -25,10 +25,14 @@ def _sqlite_pragmas(dbapi_conn, _record) -> None:
     cur.close()
 
 
+PG_CONNECT_TIMEOUT_S = 5
+
+
 def make_engine(url: str) -> Engine:
     """An engine for a catalog URL (SQLite file or PostgreSQL via psycopg).
 
-    SQLite gets WAL, foreign keys and a 30 s busy timeout; its parent folder is created.
+    SQLite gets WAL, foreign keys and a 30 s busy timeout; its parent folder is created. PostgreSQL
+    gets a connect timeout unless the URL names one.
     """
     if url.startswith("sqlite"):
         path = url.split("///", 1)[-1]
@@ -37,7 +41,9 @@ def make_engine(url: str) -> Engine:
         engine = create_engine(url, connect_args={"timeout": 30, "check_same_thread": False})
         event.listen(engine, "connect", _sqlite_pragmas)
         return engine
-    return create_engine(url, pool_pre_ping=True, pool_size=5, max_overflow=10)
+    # A database that drops packets must fail a connection attempt, not hang the request.
+    connect_args = {} if "connect_timeout" in url else {"connect_timeout": PG_CONNECT_TIMEOUT_S}
+    return create_engine(url, pool_pre_ping=True, pool_size=5, max_overflow=10, connect_args=connect_args)
 
 
 @lru_cache(maxsize=8)
