@@ -111,7 +111,15 @@ def train_autoencoder(
     points = load_points(data_dir)
     n = points.shape[1]
     template = sphere_template(n)
-    feats = node2vec.load_or_compute(model_dir / "node2vec.npy", template.faces, n, seed=seed)
+    ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
+    if ckpt is not None and "node2vec" in ckpt:
+        # a resumed encoder must see the features it was trained with (node2vec is random: a new
+        # computation gives other axes), wherever the model directory is
+        feats = ckpt["node2vec"]
+        model_dir.mkdir(parents=True, exist_ok=True)
+        np.save(model_dir / "node2vec.npy", feats)
+    else:
+        feats = node2vec.load_or_compute(model_dir / "node2vec.npy", template.faces, n, seed=seed)
     scale = preprocess.fit_scale(points)
     data = prepare(points, feats, scale, seed)
 
@@ -120,7 +128,6 @@ def train_autoencoder(
     opt = torch.optim.Adam(model.parameters(), lr=lr)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, factor=0.99, patience=5)
     start_epoch, history, wall, best = 0, [], 0.0, None
-    ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
     if ckpt is not None:
         model.load_state_dict(ckpt["model"])
         opt.load_state_dict(ckpt["optimizer"])
@@ -151,7 +158,7 @@ def train_autoencoder(
         wall = time.perf_counter() - started
         save_checkpoint(run_dir / CHECKPOINT, {"model": model.state_dict(), "optimizer": opt.state_dict(),
                                                "scheduler": sched.state_dict(), "epoch": epoch + 1,
-                                               "history": history, "wall_s": wall, "best": best})
+                                               "history": history, "wall_s": wall, "best": best, "node2vec": feats})
         bar.set_postfix(train=f"{record['train_chamfer']:.2e}", val=f"{val['chamfer']:.2e}", size=f"{val['size_ratio']:.3f}")
         with open(run_dir / "autoencoder.log", "a") as log:
             log.write(f"{record}\n")

@@ -27,6 +27,17 @@ def test_autoencoder_run_resumes_where_it_stopped(grain_folder, tiny_model_dir, 
     np.testing.assert_array_equal(np.load(model_dir / "node2vec.npy"), np.load(tiny_model_dir / "node2vec.npy"))
 
 
+def test_autoencoder_resume_keeps_its_node2vec_features(grain_folder, tiny_model_dir, tmp_path):
+    run_dir = tmp_path / "runs"
+    first_dir, second_dir = tmp_path / "first", tmp_path / "second"
+    first_dir.mkdir()
+    shutil.copy(tiny_model_dir / "node2vec.npy", first_dir)
+    train_autoencoder(grain_folder, first_dir, preset="tiny", run_dir=run_dir, epochs=1, progress=False)
+    # resuming into a directory without features must not compute new ones
+    train_autoencoder(grain_folder, second_dir, preset="tiny", run_dir=run_dir, epochs=2, progress=False)
+    np.testing.assert_array_equal(np.load(second_dir / "node2vec.npy"), np.load(tiny_model_dir / "node2vec.npy"))
+
+
 def test_diffusion_run_resumes_and_checks_its_data(grain_folder, tiny_model_dir, tmp_path):
     model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
     shutil.copytree(tiny_model_dir, model_dir)
