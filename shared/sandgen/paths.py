@@ -4,4 +4,5 @@ from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_MODEL_DIR = REPO_ROOT / "artifacts" / "models" / "f50-cpu"
-PAPER_TABLES = REPO_ROOT.parent / "shared" / "reference" / "f50_paper_tables.json"
+# the figures of Vlassis et al. (2023), copied from the paper: the targets every comparison uses
+PAPER_TABLES = Path(__file__).resolve().parent / "reference" / "f50_paper_tables.json"

@@ -125,7 +125,7 @@ def memorisation(nn_gen: torch.Tensor, d_rr: torch.Tensor, nn_heldout: torch.Ten
 
 
 def paper_rows() -> dict | None:
-    """The paper's database and 1,536-grain rows (../shared/reference), when present."""
+    """The paper's database and 1,536-grain rows (sandgen/reference), when present."""
     from sandgen.paths import PAPER_TABLES
 
     if not PAPER_TABLES.exists():
