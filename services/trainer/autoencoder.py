@@ -95,7 +95,7 @@ def train_autoencoder(
     ----------
     data_dir : grain folder of the training grains (one vertex count, template connectivity).
     model_dir : model directory to write; run_dir : checkpoints and log (default runs/<model name>).
-    epochs, batch_size, lr : override the preset's; max_minutes : stop after the epoch that passes it.
+    epochs, batch_size, lr : override the preset's; max_minutes : stop after the epoch that ends past this many minutes of this call.
     threads : torch threads; seed : split, augmentation and shuffling; resume : continue a checkpoint.
 
     Returns
@@ -136,6 +136,7 @@ def train_autoencoder(
 
     n_train = len(data["train_x"])
     started = time.perf_counter() - wall
+    deadline = None if max_minutes is None else time.perf_counter() + 60 * max_minutes  # this invocation's budget
     bar = tqdm(range(start_epoch, epochs), initial=start_epoch, total=epochs, desc="autoencoder", disable=not progress)
     for epoch in bar:
         model.train()
@@ -162,7 +163,7 @@ def train_autoencoder(
         bar.set_postfix(train=f"{record['train_chamfer']:.2e}", val=f"{val['chamfer']:.2e}", size=f"{val['size_ratio']:.3f}")
         with open(run_dir / "autoencoder.log", "a") as log:
             log.write(f"{record}\n")
-        if max_minutes is not None and wall > 60 * max_minutes:
+        if deadline is not None and time.perf_counter() > deadline:
             break
 
     model.load_state_dict(best["state"])

@@ -72,7 +72,7 @@ def train_diffusion(
     ----------
     data_dir : the grain folder the autoencoder was trained on (its hash is checked).
     model_dir : model directory holding the trained autoencoder; run_dir : checkpoints (runs/<name>).
-    steps, batch_size, lr : override the preset's; max_minutes : stop early once past it.
+    steps, batch_size, lr : override the preset's; max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -115,6 +115,7 @@ def train_diffusion(
         step, history, wall = ckpt["step"], ckpt["history"], ckpt["wall_s"]
 
     started = time.perf_counter() - wall
+    deadline = None if max_minutes is None else time.perf_counter() + 60 * max_minutes  # this invocation's budget
     bar = tqdm(total=steps, initial=step, desc="diffusion", disable=not progress)
     window = []
     net.train()
@@ -142,7 +143,7 @@ def train_diffusion(
                                                    "ema": ema.shadow, "step": step, "history": history, "wall_s": wall})
             with open(run_dir / "diffusion.log", "a") as log:
                 log.write(f"{history[-1]}\n")
-            if max_minutes is not None and wall > 60 * max_minutes:
+            if deadline is not None and time.perf_counter() > deadline:
                 break
     bar.close()
     wall = time.perf_counter() - started

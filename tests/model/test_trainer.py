@@ -38,6 +38,19 @@ def test_autoencoder_resume_keeps_its_node2vec_features(grain_folder, tiny_model
     np.testing.assert_array_equal(np.load(second_dir / "node2vec.npy"), np.load(tiny_model_dir / "node2vec.npy"))
 
 
+def test_max_minutes_budgets_this_call_not_the_whole_run(grain_folder, tiny_model_dir, tmp_path):
+    model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
+    model_dir.mkdir()
+    shutil.copy(tiny_model_dir / "node2vec.npy", model_dir)
+    train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=run_dir, epochs=1, progress=False)
+    ckpt = torch.load(run_dir / AE_CKPT, weights_only=False)
+    ckpt["wall_s"] = 3600.0  # an earlier part of the run took an hour
+    torch.save(ckpt, run_dir / AE_CKPT)
+    block = train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=run_dir, epochs=3,
+                              max_minutes=10, progress=False)
+    assert block["epochs"] == 3
+
+
 def test_diffusion_run_resumes_and_checks_its_data(grain_folder, tiny_model_dir, tmp_path):
     model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
     shutil.copytree(tiny_model_dir, model_dir)
