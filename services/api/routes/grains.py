@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import secrets
 from typing import Annotated, Literal
 
@@ -50,14 +49,9 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
         model_dir = settings.resolve_model(body.model)
     except ValueError as exc:
         raise unprocessable("model", str(exc), "body") from None
-    card = json.loads((model_dir / "model.json").read_text())
-    from sandgen.runtime.pipeline import batch_seed  # after validation: it imports the runtime (torch)
-
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
-    n_batches = len(jobs.batch_sizes(body.n, settings.sandgen_batch_size))
-    job = jobs.create_generation_job(session, body.n, params, str(card.get("version", model_dir.name)),
-                                     settings.sandgen_batch_size, [batch_seed(seed, i) for i in range(n_batches)])
+    job = jobs.create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
     claim_grains(session, key, job.id, body.n, settings)
     session.commit()
     dispatcher.submit_generation(job.id)

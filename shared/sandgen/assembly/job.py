@@ -110,19 +110,15 @@ def request_grains(session, settings, assembly, deficit: int, filters: Filters) 
     not yet submitted). Returns (job id, grains asked for)."""
     from sandgen.catalog import jobs, queries
     from sandgen.catalog.models import Grain
-    from sandgen.runtime.pipeline import batch_seed
 
     total = session.query(Grain).count()
     matching = queries.count_grains(session, grain_filter(filters))
     n = generation_size(deficit, matching / total if total else 0.05, settings.sandgen_max_generate)
-    model_dir = settings.resolve_model(None)
-    card = json.loads((model_dir / "model.json").read_text())
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
     params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
               "for_assembly": assembly.id}
-    n_batches = len(jobs.batch_sizes(n, settings.sandgen_batch_size))
-    job = jobs.create_generation_job(session, n, params, str(card.get("version", model_dir.name)),
-                                     settings.sandgen_batch_size, [batch_seed(seed, i) for i in range(n_batches)])
+    job = jobs.create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
+                                           settings.sandgen_batch_size)
     return job.id, n
 
 

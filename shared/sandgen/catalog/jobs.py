@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from datetime import timedelta
+from pathlib import Path
 
 from sqlalchemy import func, select, update
 from sqlalchemy.exc import IntegrityError
@@ -52,6 +54,20 @@ def create_generation_job(
     )
     session.flush()
     return job
+
+
+def create_model_generation_job(
+    session: Session, n: int, params: dict, seed: int, model_dir: Path, batch_size: int
+) -> Job:
+    """A generation job of n grains from the model in `model_dir`, batch i seeded batch_seed(seed, i).
+
+    The job records the model's version from its card; flushed, not committed, not submitted.
+    """
+    from sandgen.runtime.pipeline import batch_seed  # imports the runtime: only when a job is made
+
+    card = json.loads((Path(model_dir) / "model.json").read_text())
+    seeds = [batch_seed(seed, i) for i in range(len(batch_sizes(n, batch_size)))]
+    return create_generation_job(session, n, params, str(card.get("version", Path(model_dir).name)), batch_size, seeds)
 
 
 def _lock_job(session: Session, job_id: str) -> Job | None:
