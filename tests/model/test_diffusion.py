@@ -126,3 +126,28 @@ def test_samplers_draw_all_noise_from_the_generator(diffusion):
         assert torch.equal(a, b) and not torch.allclose(a, c)
     with pytest.raises(ValueError):
         samplers.get_sampler("euler")
+
+
+def test_sampling_keeps_the_variance_between_its_bounds_whatever_v(diffusion):
+    spaced = respace(diffusion, 50)
+    t = torch.tensor([1, 1, 1, 25])
+    x = torch.zeros(4, 3)
+    v = torch.tensor([[7.0] * 3, [-9.0] * 3, [0.0] * 3, [3.0] * 3])
+    free = spaced.p_mean_variance(torch.zeros_like(x), v, x, t)["log_variance"]
+    held = spaced.p_mean_variance(torch.zeros_like(x), v, x, t, clamp_variance=True)["log_variance"]
+    lo = torch.from_numpy(spaced.posterior_log_variance_clipped[t.numpy()]).float()[:, None]
+    hi = torch.from_numpy(np.log(spaced.betas[t.numpy()])).float()[:, None]
+    assert bool((free[0] > hi[0] + 5).all())  # a stray v extrapolates far past beta_t
+    assert bool(((held >= lo - 1e-6) & (held <= hi + 1e-6)).all())
+    torch.testing.assert_close(held[0], hi[0].expand(3))
+    torch.testing.assert_close(held[1], lo[1].expand(3))
+    torch.testing.assert_close(held[2], free[2])
+
+
+def test_respaced_sampling_stays_bounded_under_a_stray_variance_output(diffusion):
+    def stray(x, t):
+        eps, _ = oracle(diffusion, 0.0, 1.0)(x, t)
+        return eps, torch.full_like(x, 8.0)  # far outside [-1, 1]
+
+    x = samplers.respaced(stray, diffusion, (500, 2), np.random.default_rng(0), steps=50)
+    assert float(x.std()) < 2.0

@@ -90,13 +90,19 @@ class GaussianDiffusion:
         """x_0 implied by x_t and the predicted noise: (B, ...)."""
         return self._at(self.sqrt_recip_alphas_cumprod, t, xt) * xt - self._at(self.sqrt_recipm1_alphas_cumprod, t, xt) * eps
 
-    def p_mean_variance(self, eps: torch.Tensor, v: torch.Tensor, xt: torch.Tensor, t: torch.Tensor) -> dict:
+    def p_mean_variance(self, eps: torch.Tensor, v: torch.Tensor, xt: torch.Tensor, t: torch.Tensor,
+                        clamp_variance: bool = False) -> dict:
         """The reverse step p(x_{t-1} | x_t) from the network outputs.
 
         Parameters
         ----------
         eps : (B, ...) predicted noise; v : (B, ...) variance interpolation in about [-1, 1];
         xt : (B, ...); t : (B,) steps of this process.
+        clamp_variance : keep the variance between the posterior's and beta_t (v clamped to [-1, 1]).
+            Training leaves v free, as improved DDPM does; samplers clamp, because v is hardly
+            constrained near t = 0, where the two bounds almost coincide in the T-step process, and
+            a respaced process, whose bounds lie far apart there, would turn a stray v into a huge
+            variance.
 
         Returns
         -------
@@ -104,7 +110,7 @@ class GaussianDiffusion:
         """
         min_log = self._at(self.posterior_log_variance_clipped, t, xt)
         max_log = self._at(np.log(self.betas), t, xt)
-        frac = (v + 1.0) / 2.0
+        frac = ((v.clamp(-1.0, 1.0) if clamp_variance else v) + 1.0) / 2.0
         log_variance = frac * max_log + (1.0 - frac) * min_log
         pred_x0 = self.predict_x0(xt, t, eps)
         mean, _ = self.q_posterior(pred_x0, xt, t)

@@ -33,7 +33,7 @@ def ancestral(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Gener
     x = _normal(rng, tuple(shape))
     for step in tqdm(range(diffusion.num_timesteps - 1, -1, -1), disable=not progress, desc="sampling", leave=False):
         t, eps, v = _call(denoise, diffusion, x, step)
-        out = diffusion.p_mean_variance(eps, v, x, t)
+        out = diffusion.p_mean_variance(eps, v, x, t, clamp_variance=True)
         x = out["mean"]
         if step > 0:
             x = x + torch.exp(0.5 * out["log_variance"]) * _normal(rng, tuple(shape))
