@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -49,6 +50,15 @@ def encode_grains(model_dir: Path, points_mm: np.ndarray, batch_size: int = 256)
     feats = np.load(Path(model_dir) / "node2vec.npy")
     x = preprocess.model_inputs(preprocess.normalise(points_mm, card["scale_mm"]), feats)
     return np.concatenate([ae.encode(torch.from_numpy(x[i : i + batch_size])).numpy() for i in range(0, len(x), batch_size)])
+
+
+def learning_rate(base: float, step: int, steps: int, schedule: str) -> float:
+    """The learning rate at `step` of `steps`: `constant`, or `cosine` (half a cosine from base to 0)."""
+    if schedule == "constant":
+        return base
+    if schedule == "cosine":
+        return 0.5 * base * (1.0 + math.cos(math.pi * min(step, steps) / steps))
+    raise ValueError(f"unknown lr_schedule {schedule!r} (constant or cosine)")
 
 
 def train_diffusion(
@@ -105,6 +115,7 @@ def train_diffusion(
     torch.manual_seed(seed)
     net = build_denoiser(cfg["denoiser"])
     opt = torch.optim.Adam(net.parameters(), lr=lr)
+    schedule = dcfg.get("lr_schedule", "constant")
     ema = EMA(net, dcfg["ema"])
     step, history, wall = 0, [], 0.0
     ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
@@ -126,6 +137,8 @@ def train_diffusion(
         noise = torch.from_numpy(rng.standard_normal((batch_size, x0_all.shape[1])).astype(np.float32))
         losses = diffusion.training_losses(net, x0_all[idx], t, noise)
         loss = losses["loss"].mean()
+        for group in opt.param_groups:
+            group["lr"] = learning_rate(lr, step, steps, schedule)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -150,7 +163,7 @@ def train_diffusion(
 
     ema.copy_to(net)
     save_weights(net, model_dir / "denoiser.pt", half=True)
-    block = {"steps": step, "batch_size": batch_size, "lr": lr, "ema": dcfg["ema"], "wall_s": round(wall, 1),
+    block = {"steps": step, "batch_size": batch_size, "lr": lr, "lr_schedule": schedule, "ema": dcfg["ema"], "wall_s": round(wall, 1),
              "threads": threads, "grains": len(points), "parameters": n_parameters(net),
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
     update_card(model_dir, version=model_version(preset, card["dataset_hash"]), preset=preset,

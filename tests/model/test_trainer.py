@@ -9,7 +9,7 @@ import torch
 from sandgen.data.folder import load_points
 from sandgen.model.card import read_card
 from services.trainer.autoencoder import CHECKPOINT as AE_CKPT, train_autoencoder
-from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, encode_grains, train_diffusion
+from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, encode_grains, learning_rate, train_diffusion
 
 
 def test_autoencoder_run_resumes_where_it_stopped(grain_folder, tiny_model_dir, tmp_path):
@@ -81,3 +81,12 @@ def test_paper_preset_runs_a_few_steps(grain_folder, tiny_model_dir, tmp_path):
     card = read_card(model_dir)
     assert card["preset"] == "paper" and card["denoiser"]["kind"] == "unet"
     assert block["parameters"] > 5_000_000
+
+
+def test_cosine_schedule_falls_from_base_to_zero_and_constant_stays():
+    rates = [learning_rate(1e-3, s, 100, "cosine") for s in range(101)]
+    assert rates[0] == pytest.approx(1e-3) and rates[50] == pytest.approx(5e-4) and rates[100] == pytest.approx(0.0, abs=1e-12)
+    assert all(a >= b for a, b in zip(rates, rates[1:]))
+    assert learning_rate(1e-3, 70, 100, "constant") == 1e-3
+    with pytest.raises(ValueError, match="lr_schedule"):
+        learning_rate(1e-3, 0, 100, "step")
