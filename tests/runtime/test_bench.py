@@ -30,3 +30,16 @@ def test_bench_sampling_measures_both_methods_and_a_curve(tiny_model_dir, grain_
 def test_bench_sampling_rejects_bad_steps(tiny_model_dir, grain_folder):
     res = runner.invoke(app, ["bench", "sampling", "--model", str(tiny_model_dir), "--reference", str(grain_folder), "--ks", "0"])
     assert res.exit_code == 2 and "--ks" in res.output
+
+
+def test_suggest_prefers_the_cheapest_good_pass_then_the_fewest_failures():
+    from sandgen.runtime.bench import suggest
+
+    def row(sampler, steps, cost, ks, failing):
+        return {"sampler": sampler, "steps": steps, "per_grain_s": cost, "ks_D": ks, "failing": failing, "passed": not failing}
+
+    passing = [row("ddim", 250, 0.03, 0.050, []), row("ddim", 50, 0.01, 0.065, []), row("ddim", 10, 0.001, 0.09, [])]
+    assert suggest(passing) == {"sampler": "ddim", "steps": 50, "passed": True}
+    failing = [row("ddim", 250, 0.03, 0.06, ["std", "min", "max"]), row("respaced", 250, 0.04, 0.05, ["min", "max"]),
+               row("respaced", 100, 0.01, 0.04, ["D60", "min", "max"])]
+    assert suggest(failing) == {"sampler": "respaced", "steps": 250, "passed": False}

@@ -65,13 +65,14 @@ def _curve_row(grains, reference, sampler_name: str, steps: int, per_grain: floa
 
 def suggest(curve: list[dict]) -> dict:
     """The cheapest (sampler, K) that passes the acceptance with a KS(D) within 0.02 of the best
-    passing row; without a passing row, the row of the smallest worst size gap."""
+    passing row; without a passing row, the row with the fewest failing figures, then the smallest
+    KS(D) (the whole size distribution; the worst gap is the extreme grains of a few hundred)."""
     passing = [r for r in curve if r["passed"]]
     if passing:
         best_ks = min(r["ks_D"] for r in passing)
         pick = min((r for r in passing if r["ks_D"] <= best_ks + 0.02), key=lambda r: r["per_grain_s"])
     else:
-        pick = min(curve, key=lambda r: r["worst_size_gap"])
+        pick = min(curve, key=lambda r: (len(r["failing"]), r["ks_D"]))
     return {"sampler": pick["sampler"], "steps": pick["steps"], "passed": pick["passed"]}
 
 
