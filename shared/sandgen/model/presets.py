@@ -17,7 +17,7 @@ PRESETS = {
         "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
-        "autoencoder": {"epochs": 60, "batch_size": 16, "lr": 1e-3},
+        "autoencoder": {"epochs": 300, "batch_size": 16, "lr": 1e-3},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000},
         "sampling": {"default_sampler": "ddim", "default_steps": 50},
