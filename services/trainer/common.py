@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
@@ -55,6 +56,10 @@ def load_checkpoint(path: Path) -> dict | None:
     return torch.load(path, map_location="cpu", weights_only=False)
 
 
-def model_version(preset: str, dataset_hash: str) -> str:
-    """The model's version string: package version, preset and data set."""
-    return f"sandgen-{__version__}-{preset}-{dataset_hash[:8]}"
+def model_version(preset: str, dataset_hash: str, weight_files: list[Path]) -> str:
+    """The model's version string: package version, preset, data set and a digest of the weights
+    (two trainings on the same data are two versions in a catalog)."""
+    digest = hashlib.sha256()
+    for path in weight_files:
+        digest.update(Path(path).read_bytes())
+    return f"sandgen-{__version__}-{preset}-{dataset_hash[:8]}-{digest.hexdigest()[:8]}"

@@ -166,7 +166,8 @@ def train_diffusion(
     block = {"steps": step, "batch_size": batch_size, "lr": lr, "lr_schedule": schedule, "ema": dcfg["ema"], "wall_s": round(wall, 1),
              "threads": threads, "grains": len(points), "parameters": n_parameters(net),
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
-    update_card(model_dir, version=model_version(preset, card["dataset_hash"]), preset=preset,
+    version = model_version(preset, card["dataset_hash"], [model_dir / "autoencoder.pt", model_dir / "denoiser.pt"])
+    update_card(model_dir, version=version, preset=preset,
                 latent_mean=LATENT_MEAN, latent_std=latent_std, denoiser=cfg["denoiser"],
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)"},
                 training={"data": str(data_dir), "diffusion": block},

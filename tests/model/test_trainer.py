@@ -90,3 +90,14 @@ def test_cosine_schedule_falls_from_base_to_zero_and_constant_stays():
     assert learning_rate(1e-3, 70, 100, "constant") == 1e-3
     with pytest.raises(ValueError, match="lr_schedule"):
         learning_rate(1e-3, 0, 100, "step")
+
+
+def test_model_version_names_the_weights(tmp_path):
+    from services.trainer.common import model_version
+
+    a, b = tmp_path / "a.pt", tmp_path / "b.pt"
+    a.write_bytes(b"weights one")
+    b.write_bytes(b"weights two")
+    v1, v2 = model_version("cpu", "78eadbf93ab1", [a]), model_version("cpu", "78eadbf93ab1", [b])
+    assert v1.startswith("sandgen-") and "-cpu-78eadbf9-" in v1
+    assert v1 != v2 and v1 == model_version("cpu", "78eadbf93ab1", [a])
