@@ -95,6 +95,8 @@ def train_diffusion(
     steps = steps or dcfg["steps"]
     batch_size = batch_size or dcfg["batch_size"]
     lr = lr or dcfg["lr"]
+    schedule = dcfg.get("lr_schedule", "constant")
+    learning_rate(lr, 0, steps, schedule)  # an unknown schedule fails before any work
     model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
     card = read_card(model_dir)
     if "n_points" not in card:
@@ -115,7 +117,6 @@ def train_diffusion(
     torch.manual_seed(seed)
     net = build_denoiser(cfg["denoiser"])
     opt = torch.optim.Adam(net.parameters(), lr=lr)
-    schedule = dcfg.get("lr_schedule", "constant")
     ema = EMA(net, dcfg["ema"])
     step, history, wall = 0, [], 0.0
     ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None

@@ -9,6 +9,7 @@ import torch
 from sandgen.data.folder import load_points
 from sandgen.model.card import read_card
 from services.trainer.autoencoder import CHECKPOINT as AE_CKPT, train_autoencoder
+from services.trainer.common import model_version
 from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, encode_grains, learning_rate, train_diffusion
 
 
@@ -93,8 +94,6 @@ def test_cosine_schedule_falls_from_base_to_zero_and_constant_stays():
 
 
 def test_model_version_names_the_weights(tmp_path):
-    from services.trainer.common import model_version
-
     a, b = tmp_path / "a.pt", tmp_path / "b.pt"
     a.write_bytes(b"weights one")
     b.write_bytes(b"weights two")
