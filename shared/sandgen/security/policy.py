@@ -7,7 +7,6 @@ import ipaddress
 from sandgen.config import Settings
 
 
-
 def is_loopback(host: str) -> bool:
     """True for `localhost` and loopback addresses (127.0.0.0/8, ::1); False for anything else."""
     if host == "localhost":
