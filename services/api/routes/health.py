@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
-
 from fastapi import APIRouter, Request
 from fastapi.responses import JSONResponse
 
 from sandgen.catalog.db import ping
+from sandgen.model.card import read_card
 from services.api.deps import SettingsDep
 from services.api.schemas import Health, Ready
 
@@ -33,7 +32,7 @@ def _check(fn) -> str:
 def readyz(request: Request, settings: SettingsDep):
     """Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons."""
     def model() -> None:
-        json.loads((settings.resolve_model(None) / "model.json").read_text())
+        read_card(settings.resolve_model(None))
 
     checks = {
         "database": _check(lambda: ping(settings)),

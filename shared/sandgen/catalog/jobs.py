@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from datetime import timedelta
 from pathlib import Path
@@ -13,6 +12,7 @@ from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
 from sandgen.catalog.storage import encode_mesh
+from sandgen.model.card import read_card
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,7 @@ def create_model_generation_job(
     """
     from sandgen.runtime.pipeline import batch_seed  # imports the runtime: only when a job is made
 
-    card = json.loads((Path(model_dir) / "model.json").read_text())
+    card = read_card(model_dir)
     seeds = [batch_seed(seed, i) for i in range(len(batch_sizes(n, batch_size)))]
     return create_generation_job(session, n, params, str(card.get("version", Path(model_dir).name)), batch_size, seeds)
 

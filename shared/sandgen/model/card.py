@@ -1,6 +1,7 @@
 """The model directory: its card (model.json) and the weight files.
 
 Weights are stored as float16 state dicts and computed in float32 (the shipped model stays small).
+Reading a card does not import torch (the API and the catalog read cards without the runtime).
 """
 
 from __future__ import annotations
@@ -8,9 +9,10 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import torch
-from torch import nn
+if TYPE_CHECKING:
+    from torch import nn
 
 CARD = "model.json"
 CARD_VERSION = 1
@@ -43,6 +45,8 @@ def update_card(model_dir: str | Path, **fields) -> dict:
 
 def save_weights(module: nn.Module, path: str | Path, half: bool = True) -> None:
     """Save a state dict, floating tensors as float16 when `half`."""
+    import torch
+
     state = {k: (v.detach().half() if half and v.is_floating_point() else v.detach()).clone() for k, v in module.state_dict().items()}
     tmp = Path(str(path) + ".tmp")
     torch.save(state, tmp)
@@ -53,6 +57,8 @@ def load_weights(module: nn.Module, path: str | Path) -> nn.Module:
     """Load a state dict saved by save_weights into `module`, as float32; returns the module in eval mode."""
     if not Path(path).exists():
         raise FileNotFoundError(f"no weights at {path}")
+    import torch
+
     state = torch.load(path, map_location="cpu", weights_only=True)
     module.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in state.items()})
     return module.float().eval()
@@ -60,6 +66,8 @@ def load_weights(module: nn.Module, path: str | Path) -> nn.Module:
 
 def round_to_half(module: nn.Module) -> nn.Module:
     """Round every floating parameter and buffer to float16 precision (kept float32), in place."""
+    import torch
+
     with torch.no_grad():
         for tensor in list(module.parameters()) + list(module.buffers()):
             if tensor.is_floating_point():
