@@ -146,7 +146,7 @@ def train_diffusion(
         ema.update(net, step)
         step += 1
         bar.update(1)
-        window.append((float(loss), float(losses["mse"].mean()), float(losses["vb"].mean())))
+        window.append((loss.item(), losses["mse"].mean().item(), losses["vb"].mean().item()))
         if step % checkpoint_every == 0 or step == steps:
             wall = time.perf_counter() - started
             mean = np.mean(window, axis=0)
