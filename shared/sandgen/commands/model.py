@@ -169,8 +169,8 @@ def compare_cmd(
         update_card(card, evaluation={
             "generation": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
             "reference": {"dir": str(reference), "count": res["reference"]["count"]},
-            **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "ks",
-                                   "point_cloud", "memorisation")}})
+            **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "chance",
+                                   "ks", "point_cloud", "memorisation")}})
     emit(res, as_json, _compare_text(res))
 
 
@@ -191,6 +191,10 @@ def _compare_text(res: dict) -> str:
                  f"{mem['baseline_nn_cd_median']:.3e} ({mem['baseline']}), ratio {mem['ratio']:.2f}")
     acc = res["acceptance"]
     lines.append("acceptance: " + ("passed" if acc["passed"] else "FAILED on " + ", ".join(acc["failing"])))
+    ch = res["chance"]
+    lines.append(f"by chance alone ({ch['method']}, {ch['draws']} draws), an ideal generator passes the size acceptance in "
+                 f"{100 * ch['p_size_acceptance']:.0f} % of draws (none out of range {100 * ch['p_none_out_of_range']:.0f} %, "
+                 f"min within {100 * ch['p_within_tolerance']['min']:.0f} %, max {100 * ch['p_within_tolerance']['max']:.0f} %)")
     return "\n".join(lines)
 
 

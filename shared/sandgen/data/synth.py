@@ -150,6 +150,14 @@ def size_quantile(params: SizeParams = SizeParams()) -> PchipInterpolator:
     return PchipInterpolator(np.array(params.probs), np.array(params.values))
 
 
+def recorded_size_law(meta: dict):
+    """The size law (inverse CDF) a synthetic grain folder's meta.json records, or None for other folders."""
+    if meta.get("kind") != "synthetic" or "size_params" not in meta:
+        return None
+    params = meta["size_params"]
+    return size_quantile(SizeParams(probs=tuple(params["probs"]), values=tuple(params["values"])))
+
+
 def target_sizes(rng: np.random.Generator, n: int, params: SizeParams = SizeParams()) -> np.ndarray:
     """(n,) target diameters in mm: stratified draws (one per 1/n probability stratum, shuffled)."""
     u = (np.arange(n) + rng.uniform(size=n)) / n

@@ -1,0 +1,73 @@
+"""The size gaps that chance alone gives a generated set.
+
+Even a generator that drew grain sizes from exactly the distribution behind the reference would
+show gaps: two finite samples differ in their percentiles and, above all, in their extremes. Two
+samples of the same size from one distribution put every point of the second inside the range of
+the first only n (n - 1) / ((n + m) (n + m - 1)) of the time (about 1 in 4 for 1,542 and 1,536).
+
+Where the size law behind the reference is known (a `sandgen synth` folder records it), generated
+sets are drawn from that law, many times, and compared with the reference itself. Otherwise both
+sets are drawn from a smoothed bootstrap of the reference: log D resampled with Gaussian jitter of
+Silverman's bandwidth, so that the extremes are not capped at the reference's; the extremes' figures
+then depend on how the tails are smoothed, the percentiles' hardly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sandgen.geometry.stats import SIZE_KEYS
+
+
+def _size_table(d: np.ndarray) -> dict:
+    """The size statistics of stats.size_stats for each row of d (draws, n): {key: (draws,)}."""
+    d10, d30, d60 = np.percentile(d, [10, 30, 60], axis=1)
+    return {"D10": d10, "D30": d30, "D60": d60, "Cu": d60 / d10, "Cc": d30 * d30 / (d10 * d60),
+            "mean": d.mean(axis=1), "median": np.median(d, axis=1), "std": d.std(axis=1),
+            "min": d.min(axis=1), "max": d.max(axis=1)}
+
+
+def _smoothed_draws(log_d: np.ndarray, shape: tuple[int, int], rng: np.random.Generator) -> np.ndarray:
+    bandwidth = 1.06 * log_d.std() * log_d.size ** -0.2
+    return np.exp(rng.choice(log_d, shape) + bandwidth * rng.standard_normal(shape))
+
+
+def chance_gaps(reference_d, n_generated: int, tolerance: float, size_law=None, draws: int = 1000, seed: int = 0) -> dict:
+    """What an ideal generator's size gaps look like, against a reference of sizes `reference_d`.
+
+    Parameters
+    ----------
+    reference_d : (N,) reference grain sizes, mm (N >= 2, all > 0).
+    n_generated : size of the generated set; tolerance : the relative gap allowed per statistic.
+    size_law : optional inverse CDF p -> D (mm) of the distribution the reference was drawn from.
+    draws : simulated sets; seed : seeds them.
+
+    Returns
+    -------
+    dict: `gap_5_95` {statistic: [5th, 95th percentile of generated / reference - 1]},
+    `p_within_tolerance` {statistic: share of draws within tolerance}, `p_none_out_of_range`,
+    `p_size_acceptance` (every size statistic within tolerance and none out of range), `draws`,
+    `method` ("size law" or "smoothed bootstrap").
+    """
+    d = np.asarray(reference_d, dtype=float)
+    if d.size < 2 or n_generated < 1 or not np.all(d > 0):
+        raise ValueError("chance_gaps needs at least two positive reference sizes and a generated set")
+    rng = np.random.default_rng(seed)
+    shape = (draws, int(n_generated))
+    if size_law is not None:
+        ref_t, gen_t = _size_table(d[None, :]), _size_table(size_law(rng.uniform(size=shape)))
+    else:
+        log_d = np.log(d)
+        ref_t = _size_table(_smoothed_draws(log_d, (draws, d.size), rng))
+        gen_t = _size_table(_smoothed_draws(log_d, shape, rng))
+    gaps = {k: gen_t[k] / ref_t[k] - 1.0 for k in SIZE_KEYS}
+    within = {k: np.abs(gaps[k]) <= tolerance for k in SIZE_KEYS}
+    none_out = (gen_t["min"] >= ref_t["min"]) & (gen_t["max"] <= ref_t["max"])
+    all_within = np.logical_and.reduce([within[k] for k in SIZE_KEYS])
+    return {
+        "method": "size law" if size_law is not None else "smoothed bootstrap", "draws": draws,
+        "gap_5_95": {k: [float(v) for v in np.percentile(gaps[k], [5, 95])] for k in SIZE_KEYS},
+        "p_within_tolerance": {k: float(within[k].mean()) for k in SIZE_KEYS},
+        "p_none_out_of_range": float(none_out.mean()),
+        "p_size_acceptance": float((all_within & none_out).mean()),
+    }
