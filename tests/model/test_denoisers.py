@@ -42,5 +42,5 @@ def test_unknown_kind_is_an_error():
 def test_vector_denoiser_starts_at_zero_output():
     net = VectorDenoiser(hidden=32, blocks=1, time_dim=16)
     eps, v = net(torch.randn(4, 784), torch.tensor([0, 1, 2, 3]))
-    assert float(eps.abs().max()) == 0.0 and float(v.abs().max()) == 0.0
+    assert eps.abs().max().item() == 0.0 and v.abs().max().item() == 0.0
     assert n_parameters(net) > 0

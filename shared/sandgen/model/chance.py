@@ -1,9 +1,9 @@
 """The size gaps that chance alone gives a generated set.
 
 Even a generator that drew grain sizes from exactly the distribution behind the reference would
-show gaps: two finite samples differ in their percentiles and, above all, in their extremes. Two
-samples of the same size from one distribution put every point of the second inside the range of
-the first only n (n - 1) / ((n + m) (n + m - 1)) of the time (about 1 in 4 for 1,542 and 1,536).
+show gaps: two finite samples differ in their percentiles and, above all, in their extremes. Of two
+samples from one continuous distribution, n and m points, all m lie inside the range of the n only
+with probability n (n - 1) / ((n + m) (n + m - 1)): about 1 in 4 for 1,542 and 1,536.
 
 Where the size law behind the reference is known (a `sandgen synth` folder records it), generated
 sets are drawn from that law, many times, and compared with the reference itself. Otherwise both
