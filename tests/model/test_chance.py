@@ -4,20 +4,11 @@ import numpy as np
 import pytest
 
 from sandgen.data.synth import SizeParams, recorded_size_law, size_quantile, target_sizes
-from sandgen.geometry.stats import size_stats
-from sandgen.model.chance import _size_table, chance_gaps
+from sandgen.model.chance import chance_gaps
 
 
 def _lognormal(n, seed):
     return np.random.default_rng(seed).lognormal(np.log(0.22), 0.35, n)
-
-
-def test_size_table_is_size_stats_row_by_row():
-    d = np.stack([_lognormal(500, 3), _lognormal(500, 4)])
-    table = _size_table(d)
-    for row in range(2):
-        expected = size_stats(d[row])
-        assert {k: float(v[row]) for k, v in table.items()} == pytest.approx(expected, rel=1e-12)
 
 
 def test_none_out_of_range_matches_the_exchangeable_formula():

@@ -16,15 +16,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from sandgen.geometry.stats import SIZE_KEYS
+from sandgen.geometry.stats import SIZE_KEYS, size_stats
 
 
 def _size_table(d: np.ndarray) -> dict:
-    """The size statistics of stats.size_stats for each row of d (draws, n): {key: (draws,)}."""
-    d10, d30, d60 = np.percentile(d, [10, 30, 60], axis=1)
-    return {"D10": d10, "D30": d30, "D60": d60, "Cu": d60 / d10, "Cc": d30 * d30 / (d10 * d60),
-            "mean": d.mean(axis=1), "median": np.median(d, axis=1), "std": d.std(axis=1),
-            "min": d.min(axis=1), "max": d.max(axis=1)}
+    """stats.size_stats of each row of d (draws, n): {statistic: (draws,)}."""
+    rows = [size_stats(row) for row in d]
+    return {k: np.array([r[k] for r in rows]) for k in SIZE_KEYS}
 
 
 def _smoothed_draws(log_d: np.ndarray, shape: tuple[int, int], rng: np.random.Generator) -> np.ndarray:
