@@ -136,21 +136,18 @@ def paper_rows() -> dict | None:
 
 
 def compare_grains(gen_manifest: list[dict], gen_meshes: list, ref_manifest: list[dict], ref_meshes: list,
-                   n_grains: int = 256, n_points: int = 256, seed: int = 0, heldout_meshes: list | None = None,
-                   size_law=None) -> dict:
+                   n_grains: int = 256, n_points: int = 256, seed: int = 0, heldout_meshes: list | None = None) -> dict:
     """Everything `sandgen compare` reports for two grain sets held in memory.
 
     Parameters
     ----------
     *_manifest : manifest rows (D, C, F, E); *_meshes : (vertices mm, faces) per grain;
-    n_grains, n_points : the point-cloud subsample; heldout_meshes : optional held-out grains;
-    size_law : the inverse CDF of the reference's size distribution, where known (chance.chance_gaps).
+    n_grains, n_points : the point-cloud subsample; heldout_meshes : optional held-out grains.
     """
     if not gen_manifest or not ref_manifest:
         raise ValueError("both grain sets must hold grains")
     out = table_stats(gen_manifest, ref_manifest)
     out["ks"] = ks_statistics(gen_manifest, ref_manifest)
-    out["chance"] = chance_gaps(_columns(ref_manifest)["D"], len(gen_manifest), SIZE_TOLERANCE, size_law=size_law, seed=seed)
     rng = np.random.default_rng(seed)
     gen_c = subsample_clouds(gen_meshes, n_grains, n_points, rng)
     ref_c = subsample_clouds(ref_meshes, n_grains, n_points, rng)
@@ -166,15 +163,17 @@ def compare_grains(gen_manifest: list[dict], gen_meshes: list, ref_manifest: lis
 
 def compare_folders(generated: Path, reference: Path, n_grains: int = 256, n_points: int = 256, seed: int = 0,
                     heldout: Path | None = None, plots: Path | None = None) -> dict:
-    """compare_grains on two grain folders, with the paper's rows and optional plots."""
+    """compare_grains on two grain folders, with the size gaps chance alone gives (chance.chance_gaps,
+    from the size law a synth reference records), the paper's rows and optional plots."""
     from sandgen.data.folder import read_grain_folder
     from sandgen.data.synth import recorded_size_law
 
     gen_f, ref_f = read_grain_folder(generated), read_grain_folder(reference)
     held = read_grain_folder(heldout).meshes if heldout is not None else None
     out = {"generated_dir": str(generated), "reference_dir": str(reference),
-           **compare_grains(gen_f.manifest, gen_f.meshes, ref_f.manifest, ref_f.meshes, n_grains, n_points, seed, held,
-                            size_law=recorded_size_law(ref_f.meta))}
+           **compare_grains(gen_f.manifest, gen_f.meshes, ref_f.manifest, ref_f.meshes, n_grains, n_points, seed, held)}
+    out["chance"] = chance_gaps(_columns(ref_f.manifest)["D"], len(gen_f.manifest), SIZE_TOLERANCE,
+                                size_law=recorded_size_law(ref_f.meta), seed=seed)
     out["paper"] = paper_rows()
     if plots is not None:
         out["plots"] = write_plots(plots, gen_f.manifest, ref_f.manifest)
