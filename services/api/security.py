@@ -21,7 +21,7 @@ from fastapi.responses import JSONResponse
 from fastapi.security import APIKeyHeader
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.keys_model import ApiKey
+from sandgen.catalog.models import ApiKey
 from sandgen.config import Settings
 from sandgen.security import policy
 from sandgen.security.keystore import SCOPES, AuthError, authenticate

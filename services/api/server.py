@@ -128,7 +128,7 @@ class ApiServer(ManagedProcess):
                  wait_s: float = 60.0):
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        super().__init__([sys.executable, "-m", "sandgen.cli", "serve", "--host", "127.0.0.1", "--port",
+        super().__init__([sys.executable, "-m", "services.cli", "serve", "--host", "127.0.0.1", "--port",
                           str(self.port)], settings_env(settings), log_path)
         self.wait_healthy(wait_s)
 
@@ -153,5 +153,5 @@ class CeleryWorker(ManagedProcess):
 
     def __init__(self, settings: Settings, queues: str = "generation", concurrency: int = 1,
                  log_path: Path | None = None):
-        super().__init__([sys.executable, "-m", "sandgen.cli", "worker", "--queues", queues,
+        super().__init__([sys.executable, "-m", "services.cli", "worker", "--queues", queues,
                           "--concurrency", str(concurrency)], settings_env(settings), log_path)

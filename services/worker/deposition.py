@@ -14,7 +14,7 @@ from services.worker.celery_app import app
 @app.task(name="sandgen.deposit_assembly", acks_late=True)
 def deposit_assembly(assembly_id: str) -> str | None:
     """Run (or advance) one assembly; returns its status, None when the row no longer exists."""
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
 
     try:
         return run_assembly(assembly_id, Settings())

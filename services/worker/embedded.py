@@ -59,7 +59,7 @@ def _run_ready_assemblies(settings: Settings) -> bool:
     with session_scope(settings) as s:
         ready = jobs.assemblies_ready(s)
     for assembly_id in ready:
-        from sandgen.assembly.job import run_assembly
+        from services.worker.assembly_job import run_assembly
 
         try:
             run_assembly(assembly_id, settings)

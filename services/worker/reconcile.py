@@ -102,7 +102,7 @@ def held_work(celery_app, timeout: float = INSPECT_TIMEOUT_S) -> tuple[set[WorkK
 def unfinished_work(settings: Settings) -> set[WorkKey]:
     """From the catalog: pending and running batches of queued or running jobs; assemblies queued,
     waiting for a job that has finished, or running without an update for STALE_RUNNING_S (lost)."""
-    from sandgen.assembly.job import STALE_RUNNING_S
+    from services.worker.assembly_job import STALE_RUNNING_S
     from sandgen.catalog.models import Assembly, utcnow
 
     with session_scope(settings) as s:

@@ -2,8 +2,8 @@
 
 from typer.testing import CliRunner
 
-from sandgen.cli import app
-from sandgen.commands.service import describe_mode
+from services.cli.main import app
+from services.cli.service import describe_mode
 from sandgen.config import Settings
 
 

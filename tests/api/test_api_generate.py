@@ -9,7 +9,7 @@ from sandgen.catalog import jobs
 from sandgen.catalog.db import engine_for, session_scope, upgrade
 from sandgen.catalog.models import Job
 from sandgen.config import Settings
-from sandgen.runtime.pipeline import batch_seed
+from sandgen.runtime.seeding import batch_seed
 from services.api.app import create_app
 
 

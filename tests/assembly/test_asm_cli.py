@@ -9,7 +9,7 @@ import pytest
 
 
 def sandgen(*args):
-    return subprocess.run([sys.executable, "-m", "sandgen.cli", *args], capture_output=True, text=True, timeout=300, check=False)
+    return subprocess.run([sys.executable, "-m", "services.cli", *args], capture_output=True, text=True, timeout=300, check=False)
 
 
 def test_assemble_from_reference_folder(small_reference, tmp_path):
@@ -55,6 +55,6 @@ def test_catalog_source_without_grains_fails_clearly(tmp_path):
     upgrade(Settings(sandgen_data_dir=tmp_path / "data", database_url=None).catalog_url)
     env = {k: v for k, v in os.environ.items() if k not in ("DATABASE_URL", "CELERY_BROKER_URL")}
     env["SANDGEN_DATA_DIR"] = str(tmp_path / "data")
-    r = subprocess.run([sys.executable, "-m", "sandgen.cli", "assemble", "--source", "catalog", "--d-min", "0.2",
+    r = subprocess.run([sys.executable, "-m", "services.cli", "assemble", "--source", "catalog", "--d-min", "0.2",
                         "--out", str(tmp_path / "x.zip")], capture_output=True, text=True, timeout=120, env=env, check=False)
     assert r.returncode == 2 and "no catalog grain matches" in r.stderr

@@ -49,7 +49,7 @@ def client(settings):
 
 
 def test_post_pour_get_and_download(client, settings, make_grains):
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
 
     add_grains(settings, make_grains(70, 0.3, seed=1))
     r = client.post("/assemblies", json={"container": POUR_CONTAINER, "seed": 2, "format": "ply"})
@@ -76,7 +76,7 @@ def test_post_pour_get_and_download(client, settings, make_grains):
 
 
 def test_missing_grains_are_generated_first(client, settings, make_grains):
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
     from sandgen.catalog.db import session_scope
     from sandgen.catalog.models import Assembly, Job
 
@@ -99,7 +99,7 @@ def test_missing_grains_are_generated_first(client, settings, make_grains):
 
 
 def test_failed_pour_is_a_failed_assembly_with_reason(client, settings, make_grains):
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
 
     add_grains(settings, make_grains(30, 0.3, seed=1))
     aid = client.post("/assemblies", json={"container": {"diameter_mm": 0.2, "height_mm": 0.3}}).json()["id"]
@@ -111,7 +111,7 @@ def test_failed_pour_is_a_failed_assembly_with_reason(client, settings, make_gra
 
 
 def test_reference_source_needs_a_server_folder(client, settings):
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
 
     aid = client.post("/assemblies", json={"source": "reference"}).json()["id"]
     assert run_assembly(aid, settings) == "failed"
@@ -157,7 +157,7 @@ def test_deposition_task_runs_the_job(settings, monkeypatch):
 def test_running_assembly_is_left_to_its_worker_until_stale(settings):
     from datetime import timedelta
 
-    from sandgen.assembly.job import MAX_ATTEMPTS, STALE_RUNNING_S, run_assembly
+    from services.worker.assembly_job import MAX_ATTEMPTS, STALE_RUNNING_S, run_assembly
     from sandgen.catalog.db import session_scope
     from sandgen.catalog.models import Assembly, utcnow
 
@@ -176,7 +176,7 @@ def test_running_assembly_is_left_to_its_worker_until_stale(settings):
 
 
 def test_missing_grains_without_a_model_fail_clearly(client, settings, tmp_path):
-    from sandgen.assembly.job import run_assembly
+    from services.worker.assembly_job import run_assembly
     from sandgen.config import Settings
 
     no_model = Settings(**{**settings.model_dump(), "sandgen_model_dir": tmp_path / "absent"})
@@ -186,7 +186,7 @@ def test_missing_grains_without_a_model_fail_clearly(client, settings, tmp_path)
 
 
 def test_estimated_volume_when_nothing_matches(settings, make_grains):
-    from sandgen.assembly.job import estimated_volume
+    from sandgen.assembly.catalog_source import estimated_volume
     from sandgen.assembly.selection import Filters
     from sandgen.catalog.db import session_scope
 

@@ -5,7 +5,7 @@ import pytest
 import trimesh
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.data.folder import read_grain_folder
 from sandgen.geometry.stats import summary
 
@@ -85,7 +85,7 @@ def test_geometry_commands_import_nothing_heavy_at_startup():
     import subprocess
     import sys
 
-    code = ("import sys, sandgen.commands.geometry\n"
+    code = ("import sys, services.cli.geometry\n"
             "print(sorted(m for m in ('pymeshlab', 'trimesh', 'scipy', 'torch', 'numpy') if m in sys.modules))")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert run.returncode == 0 and run.stdout.strip() == "[]", run.stdout + run.stderr

@@ -9,7 +9,7 @@ import pytest
 import typer
 import yaml
 
-from sandgen.cli import app as sandgen_app
+from services.cli.main import app as sandgen_app
 from sandgen.config import Settings
 
 ROOT = Path(__file__).resolve().parents[2]

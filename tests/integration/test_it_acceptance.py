@@ -99,7 +99,7 @@ def test_generate_query_download_and_stats(deployment, tmp_path):
         rows = conn.execute(select(Grain.id, Grain.mesh).where(Grain.job_id == job.id)).all()
     folder = tmp_path / "exported"
     write_grain_folder(folder, [r.id for r in rows], [decode_mesh(r.mesh) for r in rows], {"kind": "generated"})
-    cli = subprocess.run([sys.executable, "-m", "sandgen.cli", "stats", str(folder), "--json"],
+    cli = subprocess.run([sys.executable, "-m", "services.cli", "stats", str(folder), "--json"],
                          capture_output=True, text=True, check=True)
     cli_stats = json.loads(cli.stdout)
     assert api_stats["count"] == cli_stats["count"] == N

@@ -12,7 +12,7 @@ from sqlalchemy import func, select
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
 from sandgen.catalog.models import Assembly, Grain, JobBatch
-from sandgen.runtime.pipeline import batch_seed
+from sandgen.runtime.seeding import batch_seed
 from services.worker.dispatch import CeleryDispatcher
 
 pytestmark = pytest.mark.integration

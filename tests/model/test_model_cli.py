@@ -5,7 +5,7 @@ import shutil
 
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 
 runner = CliRunner()
 

@@ -3,7 +3,7 @@ import shutil
 
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.model.card import read_card
 
 runner = CliRunner()

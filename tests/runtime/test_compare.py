@@ -4,7 +4,7 @@ import pytest
 import torch
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.model.evaluation import generation_metrics, memorisation
 
 runner = CliRunner()

@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.data.folder import read_grain_folder
 from sandgen.runtime import load_sampler
-from sandgen.runtime.pipeline import batch_seed, make_grains
+from sandgen.runtime.pipeline import make_grains
+from sandgen.runtime.seeding import batch_seed
 
 runner = CliRunner()
 

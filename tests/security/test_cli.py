@@ -6,7 +6,7 @@ import pytest
 from typer.testing import CliRunner
 
 from sandgen.catalog.db import engine_for, session_scope
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.config import Settings
 from sandgen.security.keystore import AuthError, authenticate
 

@@ -44,7 +44,7 @@ def test_malformed_meshes_are_reported_per_file(tmp_path):
     src, out = tmp_path / "src", tmp_path / "out"
     src.mkdir()
     bad = _write_batch(src)
-    proc = subprocess.run([sys.executable, "-m", "sandgen.cli", "import", str(src), "--out", str(out), "--json"],
+    proc = subprocess.run([sys.executable, "-m", "services.cli", "import", str(src), "--out", str(out), "--json"],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     report = json.loads(proc.stdout)

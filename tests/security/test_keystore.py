@@ -3,7 +3,7 @@
 import pytest
 from sqlalchemy import select
 
-from sandgen.catalog.keys_model import ApiKey
+from sandgen.catalog.models import ApiKey
 from sandgen.security.keystore import (AuthError, authenticate, create_key, find_key, key_summary, list_keys,
                                        parse_scopes, revoke_key)
 

@@ -6,7 +6,7 @@ import pytest
 from sqlalchemy import func, select
 
 from sandgen.catalog.jobs import create_generation_job
-from sandgen.catalog.keys_model import JobOwner
+from sandgen.catalog.models import JobOwner
 from sandgen.catalog.models import Job
 from sandgen.security.keystore import create_key
 from sandgen.security.quota import QuotaError, claim_job, queued_grains

@@ -4,7 +4,7 @@ import json
 
 from typer.testing import CliRunner
 
-from sandgen.cli import app
+from services.cli.main import app
 from sandgen.security.reliability import read_records, record, summarise
 
 

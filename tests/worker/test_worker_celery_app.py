@@ -18,7 +18,7 @@ def test_delivery_settings_and_routes():
 def test_worker_command_refuses_without_a_broker(monkeypatch):
     from typer.testing import CliRunner
 
-    from sandgen.cli import app
+    from services.cli.main import app
 
     monkeypatch.delenv("CELERY_BROKER_URL", raising=False)
     result = CliRunner().invoke(app, ["worker"])

@@ -14,7 +14,7 @@ from sandgen.catalog.db import session_scope
 from sandgen.catalog.models import Grain, Job
 from sandgen.catalog.storage import decode_mesh
 from sandgen.geometry.metrics import grain_metrics
-from sandgen.runtime.pipeline import batch_seed
+from sandgen.runtime.seeding import batch_seed
 from services.worker import generation
 from services.worker.embedded import EmbeddedWorker
 

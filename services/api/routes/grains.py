@@ -10,12 +10,13 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse
 
-from sandgen.catalog import jobs, queries
+from sandgen.catalog import queries
 from sandgen.catalog.queries import MAX_PAGE, FilterError
 from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
 from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
 from services.api.security import GenerateKey, claim_grains
+from services.worker.job_maker import create_model_generation_job
 
 router = APIRouter(tags=["grains"])
 
@@ -51,7 +52,7 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
         raise unprocessable("model", str(exc), "body") from None
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
-    job = jobs.create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
+    job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
     claim_grains(session, key, job.id, body.n, settings)
     session.commit()
     dispatcher.submit_generation(job.id)

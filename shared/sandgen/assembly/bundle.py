@@ -60,7 +60,7 @@ def write_bundle(out_zip: str | Path, fmt: str, world: list[np.ndarray], faces: 
     metrics : metrics.json content. edges : (i, j, gap_mm) contact graph edges (grain ids i, j).
     images : {name.png: bytes}. manifest : extra manifest fields.
     """
-    from sandgen.cliutil import to_json
+    from sandgen.jsonio import to_json
     from sandgen.geometry.io import mesh_bytes
 
     if fmt not in FORMATS:

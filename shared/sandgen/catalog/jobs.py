@@ -12,7 +12,6 @@ from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
 from sandgen.catalog.storage import encode_mesh
-from sandgen.model.card import read_card
 
 
 @dataclass(frozen=True)
@@ -54,20 +53,6 @@ def create_generation_job(
     )
     session.flush()
     return job
-
-
-def create_model_generation_job(
-    session: Session, n: int, params: dict, seed: int, model_dir: Path, batch_size: int
-) -> Job:
-    """A generation job of n grains from the model in `model_dir`, batch i seeded batch_seed(seed, i).
-
-    The job records the model's version from its card; flushed, not committed, not submitted.
-    """
-    from sandgen.runtime.pipeline import batch_seed  # imports the runtime: only when a job is made
-
-    card = read_card(model_dir)
-    seeds = [batch_seed(seed, i) for i in range(len(batch_sizes(n, batch_size)))]
-    return create_generation_job(session, n, params, str(card.get("version", Path(model_dir).name)), batch_size, seeds)
 
 
 def _lock_job(session: Session, job_id: str) -> Job | None:

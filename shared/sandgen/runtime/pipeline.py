@@ -29,13 +29,6 @@ class Grain:
     sample_index: int
 
 
-def batch_seed(job_seed: int, batch_index: int) -> int:
-    """The seed of batch `batch_index` of a job seeded `job_seed`: a 32-bit integer, independent per batch."""
-    if job_seed < 0 or batch_index < 0:
-        raise ValueError("job_seed and batch_index must be >= 0")
-    return int(np.random.SeedSequence([int(job_seed), int(batch_index)]).generate_state(1)[0])
-
-
 def _redraw_seed(seed: int, index: int, attempt: int) -> int:
     """The seed of the `attempt`-th redraw of grain `index` of a draw seeded `seed`."""
     return int(np.random.SeedSequence([int(seed), int(index), int(attempt), 0x5EED]).generate_state(1)[0])

@@ -11,7 +11,7 @@ from datetime import datetime, timedelta, timezone
 from sqlalchemy import or_, select
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.keys_model import ApiKey
+from sandgen.catalog.models import ApiKey
 from sandgen.catalog.models import utcnow
 from sandgen.security.tokens import DUMMY_HASH, DUMMY_SALT, key_prefix, new_key, verify_key
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.keys_model import ApiKey, JobOwner
+from sandgen.catalog.models import ApiKey, JobOwner
 from sandgen.catalog.models import Job
 
 UNFINISHED = ("queued", "running")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from sandgen.cliutil import emit, fail, progress_enabled
+from services.cli.util import emit, fail, progress_enabled
 
 
 def _size_line(s: dict) -> str:

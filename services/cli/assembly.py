@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from sandgen.cliutil import emit, fail, progress_enabled
+from services.cli.util import emit, fail, progress_enabled
 
 RANGE_A = (0.1225, 0.14)
 # Solid fraction the bench sizes its containers by: measured in 1.4 mm cylinders filled to 0.6-0.7 mm
@@ -38,7 +38,7 @@ def _wave_bar(total_mm: float, label: str):
 
 def _catalog_pool(filters, container, seed):
     """Pool from the catalog of the current settings; fails when too few grains match."""
-    from sandgen.assembly.job import catalog_candidates, catalog_pool
+    from sandgen.assembly.catalog_source import catalog_candidates, catalog_pool
     from sandgen.assembly.selection import choose, expected_count
     from sandgen.catalog.db import session_scope
     from sandgen.config import Settings

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from sandgen.cliutil import emit, fail, progress_enabled
+from services.cli.util import emit, fail, progress_enabled
 
 train_app = typer.Typer(help="Train the autoencoder, then the diffusion model, into a model directory.", no_args_is_help=True)
 

@@ -7,7 +7,8 @@ from typing import Optional
 
 import typer
 
-from sandgen.cliutil import emit, fail, to_json
+from sandgen.jsonio import to_json
+from services.cli.util import emit, fail
 
 
 def _session():

@@ -1,8 +1,8 @@
-"""The `sandgen` command. Each area registers its commands from sandgen.commands."""
+"""The `sandgen` command. Each area registers its commands from services.cli."""
 
 import typer
 
-from sandgen.commands import assembly, geometry, model, security, service
+from services.cli import assembly, geometry, model, security, service
 
 app = typer.Typer(
     help="Synthesise realistic sand grains and granular assemblies.",
@@ -15,6 +15,3 @@ app.add_typer(bench_app, name="bench")
 
 for module in (geometry, model, service, assembly, security):
     module.register(app, bench_app)
-
-if __name__ == "__main__":
-    app()

@@ -2,10 +2,6 @@
 
 `run_assembly(assembly_id, settings)` is what the Celery task `sandgen.deposit_assembly` and the
 embedded worker call. It is idempotent: a done or failed assembly is left as it is.
-
-Assembly.params (as stored by POST /assemblies):
-    {"size": {"d_min", "d_max"} | None, "shape": {"C": [lo, hi], "F": [...], "E": [...]} | None,
-     "container": {"diameter_mm", "height_mm"}, "source": "catalog" | "reference", "seed", "format"}
 """
 
 from __future__ import annotations
@@ -16,87 +12,25 @@ import math
 from datetime import UTC, datetime
 from pathlib import Path
 
-import numpy as np
-
-from sandgen.assembly.deposition import Container, DepositionError
-from sandgen.assembly.selection import Filters, PoolGrain, choose, expected_count
-from sandgen.cliutil import to_json
+from sandgen.assembly.catalog_source import (
+    catalog_candidates,
+    catalog_pool,
+    container_from_params,
+    estimated_volume,
+    filters_from_params,
+    grain_filter,
+)
+from sandgen.assembly.deposition import DepositionError
+from sandgen.assembly.selection import Filters, choose, expected_count
+from sandgen.jsonio import to_json
+from services.worker.dispatch import dispatcher_for
+from services.worker.job_maker import create_model_generation_job
 
 log = logging.getLogger(__name__)
 
 MAX_GENERATION_ROUNDS = 3  # generation jobs one assembly may ask for before it gives up
 MAX_ATTEMPTS = 3  # runs of one assembly (a worker killed mid-pour leaves it running)
 STALE_RUNNING_S = 1800.0  # a running assembly not updated for this long was lost with its worker
-
-
-def filters_from_params(params: dict) -> Filters:
-    """Filters of a stored request (ValueError on an invalid range)."""
-    size = params.get("size") or {}
-    shape = params.get("shape") or {}
-
-    def rng(key):
-        r = shape.get(key)
-        return (float(r[0]), float(r[1])) if r is not None else None
-
-    return Filters(d_min=size.get("d_min"), d_max=size.get("d_max"), c=rng("C"), f=rng("F"), e=rng("E"))
-
-
-def container_from_params(params: dict) -> Container:
-    c = params.get("container") or {}
-    return Container(diameter_mm=float(c.get("diameter_mm", 1.4)), height_mm=float(c.get("height_mm", 2.5)))
-
-
-def grain_filter(filters: Filters):
-    """The catalog's GrainFilter for assembly filters."""
-    from sandgen.catalog.queries import GrainFilter
-
-    def lo_hi(r):
-        return (None, None) if r is None else r
-
-    (c0, c1), (f0, f1), (e0, e1) = lo_hi(filters.c), lo_hi(filters.f), lo_hi(filters.e)
-    return GrainFilter(d_min=filters.d_min, d_max=filters.d_max, c_min=c0, c_max=c1, f_min=f0, f_max=f1,
-                       e_min=e0, e_max=e1).validate()
-
-
-def catalog_candidates(session, filters: Filters) -> tuple[list[str], np.ndarray]:
-    """Ids (sorted) and volumes (mm^3) of the catalog grains matching the filters."""
-    from sqlalchemy import select
-
-    from sandgen.catalog.models import Grain
-    from sandgen.catalog.queries import where
-
-    rows = session.execute(where(select(Grain.id, Grain.volume), grain_filter(filters)).order_by(Grain.id)).all()
-    return [r[0] for r in rows], np.array([r[1] for r in rows], dtype=np.float64)
-
-
-def catalog_pool(session, ids: list[str]) -> list[PoolGrain]:
-    """Pool grains (meshes decoded) for catalog ids, in the given order."""
-    from sandgen.catalog.queries import get_grain
-    from sandgen.catalog.storage import decode_mesh
-
-    pool = []
-    for gid in ids:
-        g = get_grain(session, gid, with_mesh=True)
-        v, f = decode_mesh(g.mesh)
-        pool.append(PoolGrain(id=g.id, vertices=v, faces=f,
-                              metrics={"D": g.d, "C": g.c, "F": g.f, "E": g.e, "volume": g.volume}))
-    return pool
-
-
-def estimated_volume(session, filters: Filters) -> float:
-    """Mean volume (mm^3) of grains matching filters that no catalog grain matches yet: the catalog's
-    median volume / D^3 ratio (0.15 for an empty catalog, about that of F50-like grains) times the
-    cube of the middle of the D range (or of the catalog's median D, 0.23 mm when empty)."""
-    from sqlalchemy import select
-
-    from sandgen.catalog.models import Grain
-
-    rows = np.array(session.execute(select(Grain.d, Grain.volume).limit(5000)).all(), dtype=np.float64).reshape(-1, 2)
-    ratio = float(np.median(rows[:, 1] / rows[:, 0] ** 3)) if len(rows) else 0.15
-    d_typical = float(np.median(rows[:, 0])) if len(rows) else 0.23
-    lo = filters.d_min if filters.d_min is not None else min(d_typical, filters.d_max or d_typical)
-    hi = filters.d_max if filters.d_max is not None else max(d_typical, lo)
-    return ratio * (0.5 * (lo + hi)) ** 3
 
 
 def generation_size(deficit: int, match_fraction: float, limit: int) -> int:
@@ -108,7 +42,7 @@ def generation_size(deficit: int, match_fraction: float, limit: int) -> int:
 def request_grains(session, settings, assembly, deficit: int, filters: Filters) -> tuple[str, int]:
     """Create a generation job for the deficit with the catalog's job API (flushed, not committed,
     not yet submitted). Returns (job id, grains asked for)."""
-    from sandgen.catalog import jobs, queries
+    from sandgen.catalog import queries
     from sandgen.catalog.models import Grain
 
     total = session.query(Grain).count()
@@ -117,7 +51,7 @@ def request_grains(session, settings, assembly, deficit: int, filters: Filters) 
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
     params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
               "for_assembly": assembly.id}
-    job = jobs.create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
+    job = create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
                                            settings.sandgen_batch_size)
     return job.id, n
 
@@ -213,8 +147,6 @@ def run_assembly(assembly_id: str, settings) -> str:
     with session_scope(settings) as s:
         step = _prepare(s, settings, assembly_id)
     if step["status"] == "waiting_for_grains" and "job_id" in step:
-        from services.worker.dispatch import dispatcher_for
-
         dispatcher_for(settings).submit_generation(step["job_id"])
     if step["status"] != "running" or step.get("busy"):
         return step["status"]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from sandgen.cliutil import emit, fail
+from services.cli.util import emit, fail
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:

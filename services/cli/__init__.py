@@ -1,0 +1,1 @@
+"""The `sandgen` command line: one module per area, each registering its commands."""
