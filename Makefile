@@ -26,8 +26,8 @@ test: install
 ## Access, bad-input, schemathesis and fault-injection tests; writes out/reliability.json (README figures).
 faults: install
 	rm -rf out/reliability
-	$(BIN)/python -m pytest -q -p no:cacheprovider tests/security tests/fuzz tests/faults
-	$(BIN)/sandgen bench reliability --out out/reliability.json --json
+	$(BIN)/python -m pytest -q -p no:cacheprovider tests/security tests/fuzz tests/faults; status=$$?; \
+	$(BIN)/sandgen bench reliability --out out/reliability.json && exit $$status
 
 openapi: install
 	$(BIN)/python -m services.api.openapi_dump openapi.json

@@ -18,6 +18,13 @@ from pathlib import Path
 
 import pytest
 
+from sandgen.testing.reliability import RELIABILITY_AREAS, record_test_report
+
+
+def pytest_runtest_logreport(report):
+    """Record each reliability test's outcome, so a failing one shows in the report as a failure."""
+    record_test_report(report, RELIABILITY_AREAS)
+
 
 @pytest.fixture(scope="session")
 def grain_folder(tmp_path_factory) -> Path:

@@ -70,11 +70,10 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
     from sandgen.catalog import jobs
     from sandgen.catalog.db import engine_for, session_scope, upgrade
     from sandgen.catalog.models import Grain
+    from sandgen.testing.catalog import postgres_available, scratch_postgres
     from services.api.server import ApiServer
 
-    from sandgen.catalog.testing import postgres_available, scratch_postgres
-
-    database_url = database_url or os.environ.get("DATABASE_URL")
+    database_url = database_url or Settings().database_url
     if database_url is None:
         if not postgres_available():
             raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")

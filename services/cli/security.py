@@ -75,8 +75,9 @@ def bench_reliability(
     out: Optional[Path] = typer.Option(None, "--out", help="Write the report here as JSON too."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Sum the fault-injection, schemathesis and bad-input records of the last test run."""
-    from sandgen.security.reliability import read_records, records_dir, summarise
+    """Judge and sum the fault-injection, schemathesis, bad-input and test records of the last test run
+    (exit 1 when anything failed)."""
+    from sandgen.testing.reliability import read_records, records_dir, summarise
 
     folder = records or records_dir()
     if not folder.is_dir():
@@ -85,11 +86,14 @@ def bench_reliability(
     if out is not None:
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(to_json(report) + "\n", encoding="utf-8")
-    f, g, s, b = report["faults"], report["grains"], report["schemathesis"], report["bad_inputs"]
+    f, g, s, b, t = (report[k] for k in ("faults", "grains", "schemathesis", "bad_inputs", "tests"))
     emit(report, as_json,
          f"faults injected {f['injected']}, survived {f['survived']}; grains expected {g['expected']}, "
          f"lost {g['lost']}, duplicated {g['duplicated']}; schemathesis cases {s['cases']} "
-         f"({s['failures']} failures); bad inputs tried {b['tried']}, refused {b['refused']}")
+         f"({s['failures']} failures); bad inputs tried {b['tried']}, refused {b['refused']}; "
+         f"tests run {t['run']}, failed {t['failed']}" + "".join(f"\nFAILED {n}" for n in t["failed_names"]))
+    if not report["ok"]:
+        raise typer.Exit(1)
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:

@@ -70,6 +70,8 @@ class Settings(BaseSettings):
     sandgen_cors_origins: str = Field(default="", description="Comma-separated CORS origins; empty = no CORS.")
     sandgen_allowed_hosts: str = Field(default="*", description="Comma-separated accepted Host headers; * = any.")
     sandgen_max_body_bytes: int = Field(default=65_536, ge=1024, description="Largest request body (413 above).")
+    sandgen_reliability_dir: Path = Field(
+        default=Path("out") / "reliability", description="Folder of the reliability records the fault tests write.")
     sandgen_reconcile_s: float = Field(
         default=30.0, gt=0, description="Service mode: seconds between reconciler passes (lost batches re-sent).")
 

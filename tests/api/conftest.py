@@ -5,7 +5,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from sandgen.catalog.db import engine_for, upgrade
-from sandgen.catalog.testing import ellipsoid_grains, seed_catalog
+from sandgen.testing.catalog import ellipsoid_grains, seed_catalog
 from sandgen.config import Settings
 from services.api.app import create_app
 

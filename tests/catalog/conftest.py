@@ -3,7 +3,7 @@
 import pytest
 
 from sandgen.catalog.db import engine_for, upgrade
-from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres
+from sandgen.testing.catalog import ellipsoid_grains, scratch_postgres
 from sandgen.config import Settings
 
 

@@ -8,7 +8,7 @@ from sqlalchemy import inspect, text
 
 from sandgen.catalog.db import alembic_config, engine_for, upgrade
 from sandgen.catalog.models import Base
-from sandgen.catalog.testing import scratch_postgres
+from sandgen.testing.catalog import scratch_postgres
 
 
 def _diff(url: str) -> list:

@@ -6,7 +6,7 @@ import pytest
 from sandgen.catalog import queries
 from sandgen.catalog.db import session_scope
 from sandgen.catalog.queries import FilterError, GrainFilter, parse_cfe
-from sandgen.catalog.testing import seed_catalog
+from sandgen.testing.catalog import seed_catalog
 from sandgen.geometry.stats import summary
 
 

@@ -16,10 +16,10 @@ import pytest
 from sqlalchemy import create_engine, text
 
 from sandgen.catalog.db import session_scope, upgrade
-from sandgen.catalog.testing import scratch_postgres
+from sandgen.testing.catalog import scratch_postgres
 from sandgen.config import Settings
 from sandgen.security.keystore import create_key
-from sandgen.security.testing import RedisServer, TcpProxy
+from sandgen.testing.servers import RedisServer, TcpProxy
 from services.api.server import ApiServer, CeleryWorker
 
 PG_PORT = 5432

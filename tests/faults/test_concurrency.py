@@ -10,7 +10,7 @@ import httpx
 import pytest
 
 from conftest import audit, wait_for
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_fault
 
 CLIENTS = 8
 DURATION_S = 20.0
@@ -75,11 +75,12 @@ def test_eight_clients_generate_and_query(cluster):
         found = sum(a["found"] for a in audits)
         duplicated = sum(a["duplicated"] for a in audits)
         exact = all(a["found"] == n and not a["inconsistent_batches"] for a, (_, n) in zip(audits, jobs))
-        record("fault", name="concurrent_clients", survived=exact and duplicated == 0 and dict(statuses_done) == {
-            "done": len(jobs)}, grains_expected=expected, grains_found=found, grains_duplicated=duplicated,
-               seconds=round(time.monotonic() - t0, 1),
-               detail={"clients": CLIENTS, "requests": sum(statuses.values()), "jobs": len(jobs),
-                       "statuses": {str(k): v for k, v in statuses.items()}})
+        record_fault("concurrent_clients", grains_expected=expected, grains_found=found, grains_duplicated=duplicated,
+                     expected={"jobs_by_status": {"done": len(jobs)}, "every_job_exact": True},
+                     observed={"jobs_by_status": dict(statuses_done), "every_job_exact": exact},
+                     seconds=round(time.monotonic() - t0, 1),
+                     detail={"clients": CLIENTS, "requests": sum(statuses.values()), "jobs": len(jobs),
+                             "statuses": {str(k): v for k, v in statuses.items()}})
         assert dict(statuses_done) == {"done": len(jobs)}
         assert exact and duplicated == 0 and found == expected
     finally:

@@ -13,9 +13,9 @@ import httpx
 import pytest
 
 from conftest import wait_for
-from sandgen.catalog.testing import ellipsoid_grains, seed_catalog
+from sandgen.testing.catalog import ellipsoid_grains, seed_catalog
 from sandgen.config import Settings
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_fault
 
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(420)]
 SEEDED = 300
@@ -79,12 +79,15 @@ def test_failed_deposition_is_recorded_and_grains_stay(seeded):
         aid = r.json()["id"]
         failed = wait_for(lambda: (a := _assembly(api, aid))["status"] in ("failed", "done") and a, 120,
                           "the assembly to fail")
-        assert failed["status"] == "failed" and failed["error"], failed
         bundle = httpx.get(f"{api.url}/assemblies/{aid}/bundle", timeout=30)
+        record_fault("deposition_fails", grains_expected=SEEDED, grains_found=_grains(cluster),
+                     expected={"status": "failed", "error_given": True, "bundle_status": 409},
+                     observed={"status": failed["status"], "error_given": bool(failed["error"]),
+                               "bundle_status": bundle.status_code},
+                     seconds=round(time.monotonic() - t0, 1), detail={"error": (failed["error"] or "")[:200]})
+        assert failed["status"] == "failed" and failed["error"], failed
         assert bundle.status_code == 409 and "failed" in bundle.json()["detail"]
         assert _grains(cluster) == SEEDED
-        record("fault", name="deposition_fails", survived=True, grains_expected=SEEDED, grains_found=_grains(cluster),
-               seconds=round(time.monotonic() - t0, 1), detail={"error": failed["error"][:200]})
     finally:
         worker.stop()
         api.stop()
@@ -114,11 +117,13 @@ def test_blender_killed_mid_pour_then_retried(seeded):
         done = wait_for(lambda: (a := _assembly(api, rid))["status"] in ("failed", "done") and a, 300,
                         "the retried assembly to finish", poll_s=1.0)
         bundle = httpx.get(f"{api.url}/assemblies/{rid}/bundle", timeout=60)
-        survived = done["status"] == "done" and bundle.status_code == 200 and _grains(cluster) == SEEDED
-        record("fault", name="blender_killed_mid_pour", survived=survived, grains_expected=SEEDED,
-               grains_found=_grains(cluster), seconds=round(time.monotonic() - t0, 1),
-               detail={"error": failed["error"][:200], "retry_status": done["status"],
-                       "retry_error": (done.get("error") or "")[:200]})
+        record_fault("blender_killed_mid_pour", grains_expected=SEEDED, grains_found=_grains(cluster),
+                     expected={"killed_status": "failed", "worker_alive": True, "retry_status": "done",
+                               "bundle_status": 200},
+                     observed={"killed_status": failed["status"], "worker_alive": worker.alive(),
+                               "retry_status": done["status"], "bundle_status": bundle.status_code},
+                     seconds=round(time.monotonic() - t0, 1),
+                     detail={"error": (failed["error"] or "")[:200], "retry_error": (done.get("error") or "")[:200]})
         assert done["status"] == "done", done
         assert bundle.status_code == 200 and bundle.content[:2] == b"PK"
         names = zipfile.ZipFile(io.BytesIO(bundle.content)).namelist()

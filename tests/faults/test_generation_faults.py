@@ -7,7 +7,7 @@ import httpx
 import pytest
 
 from conftest import audit, job_row, kill_group, post_job, wait_for
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_bad_input, record_fault
 
 N = 96  # 12 batches of 8
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(300)]
@@ -26,10 +26,12 @@ def _check_and_record(cluster, job_id, name, t0, **detail):
     found = audit(cluster, job_id)
     detail["max_batch_attempts"] = cluster.sql("SELECT max(attempts) FROM job_batches WHERE job_id = :id",
                                                id=job_id)[0][0]
-    survived = (row.status == "done" and found["found"] == found["expected"] and found["duplicated"] == 0
-                and not found["inconsistent_batches"])
-    record("fault", name=name, survived=survived, grains_expected=found["expected"], grains_found=found["found"],
-           grains_duplicated=found["duplicated"], seconds=round(time.monotonic() - t0, 1), detail=detail)
+    record_fault(name, grains_expected=found["expected"], grains_found=found["found"],
+                 grains_duplicated=found["duplicated"],
+                 expected={"status": "done", "n_done": N, "inconsistent_batches": []},
+                 observed={"status": row.status, "n_done": row.n_done,
+                           "inconsistent_batches": found["inconsistent_batches"]},
+                 seconds=round(time.monotonic() - t0, 1), detail=detail)
     assert row.status == "done", (row.status, row.error)
     assert found == {"expected": N, "found": N, "duplicated": 0, "inconsistent_batches": []}
     assert row.n_done == N
@@ -92,6 +94,8 @@ def test_postgres_unreachable_then_back(cluster):
             listing = httpx.get(f"{api.url}/grains", timeout=30)
             job = httpx.get(f"{api.url}/jobs/{job_id}", timeout=30)
             new = httpx.post(f"{api.url}/grains:generate", json={"n": 8}, headers=cluster.headers(), timeout=30)
+            record_bad_input("requests_during_db_outage",
+                             [r.status_code for r in (ready, listing, job, new)])
             assert [listing.status_code, job.status_code, new.status_code] == [503, 503, 503]
             assert listing.headers["Retry-After"] and "database is unavailable" in listing.json()["detail"]
             answered_s = time.monotonic() - started
@@ -107,7 +111,6 @@ def test_postgres_unreachable_then_back(cluster):
         _check_and_record(cluster, job_id, "postgres_unreachable", t0, refused_requests_s=round(answered_s, 2),
                           jobs_in_catalog=jobs, **retried)
         assert retried["task_retries"] + retried["reconciler_resends"] > 0  # the worker met the outage
-        record("bad_input", name="requests_during_db_outage", tried=4, refused=4)
     finally:
         worker.stop()
         api.stop()

@@ -8,7 +8,7 @@ from sandgen.catalog.db import engine_for, session_scope, upgrade
 from sandgen.catalog.jobs import create_generation_job
 from sandgen.catalog.models import Assembly, Job, JobBatch
 from sandgen.config import Settings
-from sandgen.security.testing import RedisServer
+from sandgen.testing.servers import RedisServer
 from services.worker.celery_app import make_celery
 from services.worker.reconcile import DEPOSIT, GENERATE, SUSPECTS_KEY, queued_work, reconcile_once
 

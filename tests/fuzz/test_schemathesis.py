@@ -19,12 +19,12 @@ from hypothesis import HealthCheck, given, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from sandgen.catalog.db import session_scope, upgrade
-from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres, seed_catalog
+from sandgen.testing.catalog import ellipsoid_grains, scratch_postgres, seed_catalog
 from sandgen.config import Settings
 from sandgen.paths import REPO_ROOT
 from sandgen.security.keystore import create_key
-from sandgen.security.reliability import record
-from sandgen.security.testing import RedisServer
+from sandgen.testing.reliability import record_schemathesis
+from sandgen.testing.servers import RedisServer
 from services.api.server import ApiServer
 
 MAX_EXAMPLES = 25
@@ -54,8 +54,7 @@ def served(tmp_path_factory, tiny_model_dir):
     finally:
         broker.kill()
         if CASES:
-            record("schemathesis", operations=len(CASES), cases=sum(CASES.values()),
-                   failures=sum(FAILURES.values()))
+            record_schemathesis(len(CASES), sum(CASES.values()), sum(FAILURES.values()))
 
 
 @pytest.fixture(scope="module")

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import pytest
 
 from sandgen.catalog.db import engine_for, session_scope, upgrade
-from sandgen.catalog.testing import scratch_postgres
+from sandgen.testing.catalog import scratch_postgres
 from sandgen.config import Settings
 from services.api.server import ApiServer, CeleryWorker
 

@@ -6,8 +6,8 @@ import pytest
 from sqlalchemy.orm import sessionmaker
 
 from sandgen.catalog.db import engine_for, make_engine, upgrade
-from sandgen.catalog.testing import scratch_postgres
-from sandgen.security.testing import RedisServer
+from sandgen.testing.catalog import scratch_postgres
+from sandgen.testing.servers import RedisServer
 
 @pytest.fixture(params=["sqlite", "postgresql"])
 def catalog_url(request, tmp_path):

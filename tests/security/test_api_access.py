@@ -12,7 +12,7 @@ from sandgen.catalog.db import engine_for, session_scope, upgrade
 from sandgen.catalog.models import Job
 from sandgen.config import Settings
 from sandgen.security.keystore import create_key, revoke_key
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_bad_input
 from services.api.app import create_app
 
 def _settings(tmp_path, model_dir, redis_url, **over) -> Settings:
@@ -61,8 +61,10 @@ def test_generate_needs_a_valid_live_key_with_the_scope(make_client):
         revoke_key(s, gone)
     body = {"n": 3, "seed": 1}
     cases = [(None, 401), ("nonsense", 401), (token[:-2] + "zz", 401), (read_only, 403), (gone, 403)]
-    for header, status in cases:
-        r = client.post("/grains:generate", json=body, headers={"X-API-Key": header} if header else {})
+    answers = [client.post("/grains:generate", json=body, headers={"X-API-Key": header} if header else {})
+               for header, _ in cases]
+    record_bad_input("api_keys", [r.status_code for r in answers])
+    for (header, status), r in zip(cases, answers):
         assert r.status_code == status, (header, r.text)
         assert isinstance(r.json()["detail"], str)
         if status == 401:
@@ -71,7 +73,6 @@ def test_generate_needs_a_valid_live_key_with_the_scope(make_client):
     r = client.post("/grains:generate", json=body, headers={"X-API-Key": token})
     assert r.status_code == 202, r.text
     assert _jobs(settings) == 1
-    record("bad_input", name="api_keys", tried=len(cases), refused=len(cases))
 
 
 def test_reads_open_by_default_and_keyed_when_configured(make_client):
@@ -113,11 +114,11 @@ def test_queued_grain_cap_refuses_with_the_figures(make_client):
     headers = {"X-API-Key": token}
     assert client.post("/grains:generate", json={"n": 300}, headers=headers).status_code == 202
     over = client.post("/grains:generate", json={"n": 201}, headers=headers)
+    record_bad_input("queue_cap", [over.status_code])
     assert over.status_code == 429
     assert "300 grains queued; 201 more would exceed its cap of 500" in over.json()["detail"]
     assert client.post("/grains:generate", json={"n": 200}, headers=headers).status_code == 202
     assert _jobs(settings) == 2
-    record("bad_input", name="queue_cap", tried=1, refused=1)
 
 
 def test_oversized_bodies_get_413(make_client):
@@ -125,22 +126,24 @@ def test_oversized_bodies_get_413(make_client):
     _, token = _key(settings, "generate")
     headers = {"X-API-Key": token, "Content-Type": "application/json"}
     big = b'{"n": 1, "sampler": "' + b"x" * 4096 + b'"}'
-    assert client.post("/grains:generate", content=big, headers=headers).status_code == 413
 
     def stream():  # no Content-Length: counted as it arrives
         for _ in range(8):
             yield b" " * 512
 
-    assert client.post("/grains:generate", content=stream(), headers=headers).status_code == 413
+    codes = [client.post("/grains:generate", content=body, headers=headers).status_code for body in (big, stream())]
+    record_bad_input("oversized_body", codes)
+    assert codes == [413, 413]
     assert client.post("/grains:generate", json={"n": 1}, headers={"X-API-Key": token}).status_code == 202
     assert _jobs(settings) == 1
-    record("bad_input", name="oversized_body", tried=2, refused=2)
 
 
 def test_trusted_hosts_and_cors(make_client):
     _, client = make_client(sandgen_allowed_hosts="api.example.org,127.0.0.1",
                             sandgen_cors_origins="https://lab.example.org")
-    assert client.get("/healthz", headers={"Host": "evil.example.com"}).status_code == 400
+    evil = client.get("/healthz", headers={"Host": "evil.example.com"}).status_code
+    record_bad_input("host_header", [evil])
+    assert evil == 400
     ok = client.get("/healthz", headers={"Host": "api.example.org", "Origin": "https://lab.example.org"})
     assert ok.status_code == 200 and ok.headers["access-control-allow-origin"] == "https://lab.example.org"
     other = client.get("/healthz", headers={"Host": "api.example.org", "Origin": "https://evil.example.com"})
@@ -149,7 +152,6 @@ def test_trusted_hosts_and_cors(make_client):
         "Host": "api.example.org", "Origin": "https://lab.example.org", "Access-Control-Request-Method": "POST",
         "Access-Control-Request-Headers": "X-API-Key"})
     assert pre.status_code == 200 and "x-api-key" in pre.headers["access-control-allow-headers"].lower()
-    record("bad_input", name="host_header", tried=1, refused=1)
 
 
 def _closed_port() -> int:

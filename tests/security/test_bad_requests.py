@@ -7,10 +7,10 @@ from sqlalchemy import func, select
 
 from sandgen.catalog.db import engine_for, session_scope, upgrade
 from sandgen.catalog.models import Assembly, Grain, Job
-from sandgen.catalog.testing import ellipsoid_grains, seed_catalog
+from sandgen.testing.catalog import ellipsoid_grains, seed_catalog
 from sandgen.config import MAX_GENERATE_N, Settings
 from sandgen.security.keystore import create_key
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_bad_input
 from services.api.app import create_app
 
 J = "application/json"
@@ -91,13 +91,15 @@ def _counts(settings):
 def test_bad_requests_are_refused_clearly_and_change_nothing(app_client):
     settings, client, gid = app_client
     before = _counts(settings)
-    unclear = []
+    unclear, outcomes = [], []
     for method, path, kwargs, status, words in BAD:
         r = getattr(client, method)(path.replace("{gid}", gid), **kwargs)
         detail = r.json().get("detail") if r.headers.get("content-type", "").startswith(J) else None
         text = detail if isinstance(detail, str) else " ".join(f"{d.get('loc')} {d.get('msg')}" for d in detail or [])
-        if r.status_code != status or not text or words not in text:
+        clear = r.status_code == status and bool(text) and words in text
+        outcomes.append(r.status_code if clear else None)  # an unclear answer counts as not refused
+        if not clear:
             unclear.append((method, path, kwargs, r.status_code, r.text[:200]))
+    record_bad_input("http_requests", outcomes)
     assert not unclear, unclear
     assert _counts(settings) == before
-    record("bad_input", name="http_requests", tried=len(BAD), refused=len(BAD) - len(unclear))

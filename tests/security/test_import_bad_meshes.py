@@ -8,7 +8,7 @@ import numpy as np
 import trimesh
 
 from sandgen.data.folder import read_grain_folder
-from sandgen.security.reliability import record
+from sandgen.testing.reliability import record_bad_input
 
 
 def _write_batch(folder):
@@ -49,6 +49,7 @@ def test_malformed_meshes_are_reported_per_file(tmp_path):
     assert proc.returncode == 0, proc.stderr
     report = json.loads(proc.stdout)
     reasons = {p.split("/")[-1]: e["reason"] for e in report["errors"] for p in [e["file"]]}
+    record_bad_input("malformed_meshes", [reasons.get(name, "") for name in bad])
     assert sorted(reasons) == sorted(bad), reasons
     for name, words in bad.items():
         assert reasons[name] and words in reasons[name], (name, reasons[name])
@@ -56,4 +57,3 @@ def test_malformed_meshes_are_reported_per_file(tmp_path):
     folder = read_grain_folder(out)
     assert sorted(folder.names) == ["good0", "good1"]
     assert all(len(v) == 600 and np.isfinite(v).all() for v, _ in folder.meshes)
-    record("bad_input", name="malformed_meshes", tried=len(bad), refused=len(reasons))
