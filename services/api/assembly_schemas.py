@@ -7,6 +7,9 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from sandgen.geometry.io import DEFAULT_FORMAT
+from services.api.schemas import MeshFormatName
+
 
 class SizeRange(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -61,7 +64,7 @@ class AssemblyRequest(BaseModel):
     container: ContainerSpec = Field(default_factory=ContainerSpec)
     source: Literal["catalog", "reference"] = "catalog"
     seed: int = Field(default=0, ge=0, le=2**31 - 1)
-    format: Literal["stl", "ply"] = "stl"
+    format: MeshFormatName = Field(default=DEFAULT_FORMAT, description="Mesh format of the bundle.")
 
 
 class AssemblyOut(BaseModel):

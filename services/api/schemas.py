@@ -8,6 +8,10 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from sandgen.config import MAX_GENERATE_N
+from sandgen.geometry.io import FORMATS
+
+#: A mesh format name, as routes and requests take it (sandgen.geometry.io.MESH_FORMATS).
+MeshFormatName = Literal[FORMATS]
 
 MAX_STEPS = 1000
 #: The samplers of sandgen.model.samplers.SAMPLERS (a test keeps the two equal).

@@ -67,7 +67,7 @@ def assemble(
     diameter: float = typer.Option(1.4, "--diameter", help="Container inner diameter, mm."),
     height: float = typer.Option(2.5, "--height", help="Container height (fill height), mm."),
     seed: int = typer.Option(0, "--seed", help="Seed of the selection, drop positions and orientations."),
-    fmt: str = typer.Option("stl", "--format", help="Mesh format of the bundle: stl | ply."),
+    fmt: str = typer.Option("stl", "--format", help="Mesh format of the bundle (any format sandgen writes)."),
     collision: str = typer.Option("convex_hull", "--collision", help="Collision shape: convex_hull | mesh."),
     out: Path = typer.Option(..., "--out", help="Bundle zip to write."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
@@ -79,8 +79,12 @@ def assemble(
 
     if source not in ("catalog", "reference"):
         fail("--source must be catalog or reference")
-    if fmt not in ("stl", "ply"):
-        fail("--format must be stl or ply")
+    from sandgen.geometry.io import mesh_format
+
+    try:
+        fmt = mesh_format(fmt).name
+    except ValueError as exc:
+        fail(f"--format: {exc}")
     if collision not in ("convex_hull", "mesh"):
         fail("--collision must be convex_hull or mesh")
     try:

@@ -26,27 +26,27 @@ def _run_next_batch(settings: Settings) -> bool:
     from sandgen.catalog.db import session_scope
     from sandgen.catalog.models import JobBatch
     from services.worker import generation
+    from services.worker.retry import RetryPolicy, handle_batch_failure
 
+    policy = RetryPolicy.from_settings(settings)
     with session_scope(settings) as s:
         nxt = jobs.next_pending_batch(s)
         if nxt is None:
             return False
         job_id, index = nxt
         attempts = s.get(JobBatch, nxt).attempts
-    if attempts > settings.sandgen_task_retries:  # it took the worker down every time
-        generation.record_failure(settings, job_id, index,
-                                  RuntimeError(f"gave up after {attempts} attempts (worker process died)"), True)
+    if policy.exhausted(attempts):  # it took the worker down every time
+        handle_batch_failure(settings, job_id, index,
+                             RuntimeError(f"gave up after {attempts} attempts (worker process died)"), attempts)
         return True
     try:
         generation.run_batch(settings, job_id, index)
     except LookupError:
         pass
     except Exception as exc:  # recorded in the catalog; retried from the next poll after a backoff
-        final = attempts >= settings.sandgen_task_retries
         log.warning("batch %s/%d failed (attempt %d): %s", job_id, index, attempts + 1, exc)
-        generation.record_failure(settings, job_id, index, exc, final)
-        if not final:
-            time.sleep(settings.sandgen_retry_backoff_s * 2**attempts)
+        if not handle_batch_failure(settings, job_id, index, exc, attempts):
+            time.sleep(policy.delay_s(attempts))
     return True
 
 

@@ -55,8 +55,8 @@ def test_write_bundle_layout(tmp_path):
     v, f = read_mesh(tmp_path / "assembly.ply")
     assert len(v) == 16 and len(f) == 24
     assert not (tmp_path / "b.zip.part").exists()
-    with pytest.raises(ValueError):
-        write_bundle(tmp_path / "c.zip", "obj", world, faces, container_mesh(0.5, 1.0, 0.1), rows, {}, [], {}, {})
+    with pytest.raises(ValueError, match="expected one of stl, ply, obj"):
+        write_bundle(tmp_path / "c.zip", "step", world, faces, container_mesh(0.5, 1.0, 0.1), rows, {}, [], {}, {})
 
 
 def test_grains_csv_header():

@@ -27,7 +27,7 @@ def test_assemble_from_reference_folder(small_reference, tmp_path):
 @pytest.mark.parametrize("args, message", [
     (["--source", "reference"], "needs --reference"),
     (["--source", "nowhere"], "--source must be"),
-    (["--format", "obj"], "--format must be"),
+    (["--format", "step"], "expected one of stl, ply, obj"),
     (["--d-min", "0.4", "--d-max", "0.2"], "d_min must not exceed d_max"),
     (["--c", "0.8", "0.2"], "C range"),
     (["--height", "-1"], "container"),

@@ -124,7 +124,7 @@ def test_reference_source_needs_a_server_folder(client, settings):
     {"shape": {"E": [0.1, 1.5]}},
     {"container": {"diameter_mm": -1}},
     {"source": "elsewhere"},
-    {"format": "obj"},
+    {"format": "step"},
     {"colour": "red"},
 ])
 def test_invalid_requests_are_422(client, body):

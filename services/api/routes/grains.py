@@ -12,9 +12,10 @@ from fastapi.responses import JSONResponse
 
 from sandgen.catalog import queries
 from sandgen.catalog.queries import MAX_PAGE, FilterError
+from sandgen.geometry.io import DEFAULT_FORMAT, MESH_FORMATS, mesh_bytes
 from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
-from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
+from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, MeshFormatName, StatsOut
 from services.api.security import GenerateKey, claim_grains
 from services.worker.job_maker import create_model_generation_job
 
@@ -105,21 +106,22 @@ def get_grain(grain_id: str, request: Request, session: SessionDep):
 
 @router.get("/grains/{grain_id}/mesh", name="grain_mesh", operation_id="get_grain_mesh",
             response_class=Response,
-            responses={200: {"content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
+            responses={200: {"content": {f.media_type: {"schema": {"type": "string", "format": "binary"}}
+                                         for f in MESH_FORMATS.values()},
                              "description": "The mesh file, mm."},
                        404: {"description": "No such grain"}})
 def grain_mesh(grain_id: str, session: SessionDep,
-               format: Annotated[Literal["stl", "ply", "obj"], Query(description="Mesh file format.")] = "stl"):
-    """The grain's mesh in mm (binary STL, binary PLY or OBJ)."""
+               format: Annotated[MeshFormatName, Query(description="Mesh file format.")] = DEFAULT_FORMAT):
+    """The grain's mesh in mm, in one of the mesh formats (binary STL by default)."""
     from sandgen.catalog.storage import decode_mesh
-    from sandgen.geometry.io import mesh_bytes
 
     grain = queries.get_grain(session, grain_id, with_mesh=True)
     if grain is None:
         return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
     vertices, faces = decode_mesh(grain.mesh)
-    return Response(mesh_bytes(vertices, faces, format), media_type="application/octet-stream",
-                    headers={"Content-Disposition": f'attachment; filename="{grain_id}.{format}"'})
+    fmt = MESH_FORMATS[format]
+    return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
+                    headers={"Content-Disposition": f'attachment; filename="{grain_id}{fmt.suffix}"'})
 
 
 @router.get("/stats", response_model=StatsOut, operation_id="get_stats", tags=["stats"])

@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-FORMATS = ("stl", "ply")
+from sandgen.geometry.io import mesh_bytes, mesh_format
+
 _SAFE = re.compile(r"^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*$")
 
 
@@ -55,16 +56,14 @@ def write_bundle(out_zip: str | Path, fmt: str, world: list[np.ndarray], faces: 
 
     Parameters
     ----------
-    fmt : "stl" or "ply" for every mesh. world, faces : grain meshes in world coordinates (mm).
+    fmt : a format of sandgen.geometry.io.MESH_FORMATS, for every mesh. world, faces : grain meshes in world coordinates (mm).
     container : (vertices, faces) of the container mesh (mm). rows : grains.csv rows (grains_csv).
     metrics : metrics.json content. edges : (i, j, gap_mm) contact graph edges (grain ids i, j).
     images : {name.png: bytes}. manifest : extra manifest fields.
     """
     from sandgen.jsonio import to_json
-    from sandgen.geometry.io import mesh_bytes
 
-    if fmt not in FORMATS:
-        raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
+    fmt = mesh_format(fmt).name
     out = Path(out_zip)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".part")

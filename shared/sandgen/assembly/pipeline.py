@@ -86,7 +86,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     ----------
     grains : the pool, in the order the pour may use them (more than needed; the pour stops at the
         fill height). container : the cylinder (mm). seed : seed of drop positions and orientations.
-    fmt : "stl" or "ply" for the bundle meshes. out_zip : bundle path (written only on success).
+    fmt : a format of sandgen.geometry.io.MESH_FORMATS for the bundle meshes. out_zip : bundle path (written only on success).
     progress : called with {"stage": ..., ...} dicts (each wave of the pour, then the measuring).
     params : pour settings (PourParams defaults). contact_tol_d : contact tolerance, fraction of median D.
     source : description of where the grains came from (goes into the manifest).
@@ -96,12 +96,12 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     The metrics dict (as metrics.json). Raises DepositionError(reason) on a failed or exploded pour
     or an assembly that fails its checks; no bundle is written then.
     """
-    from sandgen.assembly.bundle import FORMATS, container_mesh, write_bundle
+    from sandgen.assembly.bundle import container_mesh, write_bundle
     from sandgen.assembly.sections import all_sections
+    from sandgen.geometry.io import mesh_format
     from sandgen.geometry.stats import summary
 
-    if fmt not in FORMATS:
-        raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
+    fmt = mesh_format(fmt).name
     if not grains:
         raise ValueError("no grains to pour")
     params = dataclasses.replace(params or PourParams(), seed=int(seed))

@@ -7,11 +7,11 @@ triangles do not share vertices (STL) are welded on exact coordinate equality, f
 from __future__ import annotations
 
 import io as _io
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
-
-FORMATS = ("ply", "stl", "obj")
 
 
 class MeshReadError(ValueError):
@@ -136,30 +136,61 @@ def _ply_bytes(vertices: np.ndarray, faces: np.ndarray) -> bytes:
     return header + v.tobytes() + rec.tobytes()
 
 
+def _stl_bytes(vertices: np.ndarray, faces: np.ndarray) -> bytes:
+    import trimesh
+
+    return trimesh.Trimesh(vertices, faces, process=False).export(file_type="stl")
+
+
+def _obj_bytes(vertices: np.ndarray, faces: np.ndarray) -> bytes:
+    buf = _io.StringIO()
+    np.savetxt(buf, np.asarray(vertices, dtype=np.float64), fmt="v %.9g %.9g %.9g")
+    np.savetxt(buf, np.asarray(faces, dtype=np.int64) + 1, fmt="f %d %d %d")
+    return buf.getvalue().encode("ascii")
+
+
+@dataclass(frozen=True)
+class MeshFormat:
+    """One mesh file format: its name (as requests and options spell it), suffix, media type, writer."""
+
+    name: str
+    suffix: str
+    media_type: str
+    description: str
+    writer: Callable[[np.ndarray, np.ndarray], bytes]
+
+
+#: Every mesh format sandgen reads and writes; adding a format is one entry (schemas, routes, the
+#: bundle writer and the commands take their choices from here). The first is the default.
+MESH_FORMATS: dict[str, MeshFormat] = {f.name: f for f in (
+    MeshFormat("stl", ".stl", "model/stl", "binary STL", _stl_bytes),
+    MeshFormat("ply", ".ply", "application/octet-stream", "binary PLY, float32 vertices", _ply_bytes),
+    MeshFormat("obj", ".obj", "model/obj", "Wavefront OBJ", _obj_bytes),
+)}
+FORMATS = tuple(MESH_FORMATS)
+DEFAULT_FORMAT = FORMATS[0]
+
+
+def mesh_format(name: str) -> MeshFormat:
+    """The format of a name or suffix ('stl', '.STL'); ValueError naming the choices otherwise."""
+    key = str(name).lower().lstrip(".")
+    if key not in MESH_FORMATS:
+        raise ValueError(f"unsupported format '{name}' (expected one of {', '.join(FORMATS)})")
+    return MESH_FORMATS[key]
+
+
 def mesh_bytes(vertices: np.ndarray, faces: np.ndarray, fmt: str) -> bytes:
     """Serialise a mesh.
 
     Parameters
     ----------
-    vertices : (n, 3) float; faces : (m, 3) int; fmt : 'ply' (binary, float32), 'stl' (binary) or 'obj'.
+    vertices : (n, 3) float; faces : (m, 3) int; fmt : a name or suffix of MESH_FORMATS.
 
     Returns
     -------
     The file content.
     """
-    fmt = fmt.lower().lstrip(".")
-    if fmt == "ply":
-        return _ply_bytes(vertices, faces)
-    if fmt == "stl":
-        import trimesh
-
-        return trimesh.Trimesh(vertices, faces, process=False).export(file_type="stl")
-    if fmt == "obj":
-        buf = _io.StringIO()
-        np.savetxt(buf, np.asarray(vertices, dtype=np.float64), fmt="v %.9g %.9g %.9g")
-        np.savetxt(buf, np.asarray(faces, dtype=np.int64) + 1, fmt="f %d %d %d")
-        return buf.getvalue().encode("ascii")
-    raise ValueError(f"unsupported format '{fmt}' (expected one of {', '.join(FORMATS)})")
+    return mesh_format(fmt).writer(vertices, faces)
 
 
 def write_mesh(path: str | Path, vertices: np.ndarray, faces: np.ndarray) -> None:
