@@ -214,6 +214,9 @@ def bench_assembly(
     lines = [f"{k}: {v['grains_poured']} grains in {v['wall_seconds']} s ({v['grains_per_second']} grains/s)"
              if "wall_seconds" in v else f"{k}: {v}" for k, v in report.items() if isinstance(v, dict)]
     emit(report, as_json, "\n".join(lines))
+    failed = [k for k, v in report.items() if isinstance(v, dict) and "error" in v]
+    if failed:
+        fail(f"pour failed: {', '.join(failed)}", code=1)
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:

@@ -58,3 +58,17 @@ def test_catalog_source_without_grains_fails_clearly(tmp_path):
     r = subprocess.run([sys.executable, "-m", "services.cli", "assemble", "--source", "catalog", "--d-min", "0.2",
                         "--out", str(tmp_path / "x.zip")], capture_output=True, text=True, timeout=120, env=env, check=False)
     assert r.returncode == 2 and "no catalog grain matches" in r.stderr
+
+
+def test_bench_assembly_tiny_pour_reports_its_figures():
+    r = sandgen("bench", "assembly", "--synth-n", "400", "--small", "20", "--skip-large", "--json")
+    assert r.returncode == 0, r.stderr
+    small = json.loads(r.stdout)["small"]
+    assert small["grains_poured"] >= 10 and small["wall_seconds"] > 0 and small["CN"] > 0
+
+
+def test_bench_assembly_exits_non_zero_when_a_pour_fails():
+    r = sandgen("bench", "assembly", "--synth-n", "400", "--small", "1", "--skip-large", "--json")  # one grain cannot pack
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert json.loads(r.stdout)["small"]["error"] == "fewer than two grains settled in the container"
+    assert "pour failed: small" in r.stderr
