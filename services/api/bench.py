@@ -1,12 +1,11 @@
-"""`sandgen bench catalog`: insert rate and query latency over a synthetic catalog on PostgreSQL.
+"""`sandgen bench catalog`: insert rate and query latency over a catalog of stand-in grains on PostgreSQL.
 
-The rows go through the real insert path (sandgen.catalog.jobs.complete_batch, one transaction per
+The grains are `sandgen synth` grains with their real meshes and metrics. The rows go through the real insert path (sandgen.catalog.jobs.complete_batch, one transaction per
 batch of 128, meshes encoded as stored); the queries go through a real `sandgen serve` process.
 """
 
 from __future__ import annotations
 
-import os
 import time
 
 import numpy as np
@@ -14,27 +13,16 @@ import numpy as np
 from sandgen.config import Settings
 
 
-def _synthetic_records(rng: np.random.Generator, n: int, templates: list) -> list:
-    """n GrainRecords with log-normal D (mm) around 0.23 and Dirichlet C/F/E, meshes from templates."""
+def _stand_in_records(n: int, seed: int) -> list:
+    """n real grains of the stand-in (`sandgen synth`, seed `seed`), measured as the worker measures
+    generated grains: their meshes and metrics are what a catalog of that many grains stores."""
     from sandgen.catalog.jobs import GrainRecord
+    from sandgen.data.synth import synth_grains
+    from sandgen.geometry.metrics import batch_metrics
 
-    d = rng.lognormal(np.log(0.22), 0.35, n)
-    cfe = rng.dirichlet([4.6, 3.3, 2.1], n)
-    out = []
-    for i in range(n):
-        v, f = templates[i % len(templates)]
-        metrics = {"D": d[i], "C": cfe[i, 0], "F": cfe[i, 1], "E": cfe[i, 2], "volume": 0.5 * d[i] ** 3,
-                   "area": 3.0 * d[i] ** 2, "watertight": True, "n_vertices": len(v)}
-        out.append(GrainRecord(i, v * d[i], f, metrics))
-    return out
-
-
-def _templates(rng: np.random.Generator, k: int = 16) -> list:
-    """k star-shaped 600-vertex grain meshes of unit size on the shared sphere template."""
-    from sandgen.geometry.template import sphere_template
-
-    t = sphere_template(600)
-    return [(t.directions * (0.4 + 0.1 * rng.random((len(t.directions), 1))), t.faces) for _ in range(k)]
+    verts, faces = synth_grains(n, seed)
+    meshes = [(v, faces) for v in verts]
+    return [GrainRecord(i, v, f, m) for i, ((v, f), m) in enumerate(zip(meshes, batch_metrics(meshes)))]
 
 
 def _random_query(rng: np.random.Generator) -> dict:
@@ -51,7 +39,7 @@ def _percentiles(ms: list[float]) -> dict:
 
 
 def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, seed: int = 0) -> dict:
-    """Fill a catalog with n_grains synthetic grains and time filtered GET /grains and GET /stats.
+    """Fill a catalog with n_grains stand-in grains and time filtered GET /grains and GET /stats.
 
     Parameters
     ----------
@@ -85,13 +73,13 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
     rng = np.random.default_rng(seed)
     try:
         upgrade(settings.catalog_url)
-        templates = _templates(rng)
         sizes = jobs.batch_sizes(n_grains, 128)
         with session_scope(settings) as s:
             job = jobs.create_generation_job(s, n_grains, {"bench": True}, "bench-synthetic", 128,
                                              list(range(len(sizes))))
             job_id = job.id
-        batches = [_synthetic_records(rng, size, templates) for size in sizes]
+        batches = [_stand_in_records(size, seed * 100_003 + index)
+                   for index, size in enumerate(tqdm(sizes, desc="synth", unit="batch", leave=False, disable=None))]
         t0 = time.perf_counter()
         for index, records in enumerate(tqdm(batches, desc="insert", unit="batch", leave=False, disable=None)):
             with session_scope(settings) as s:
@@ -99,6 +87,7 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
         insert_s = time.perf_counter() - t0
         with session_scope(settings) as s:
             mesh_bytes = s.execute(select(func.avg(func.length(Grain.mesh)))).scalar_one()
+            stored = s.execute(select(func.count()).select_from(Grain)).scalar_one()
         # What autovacuum does to a table after bulk inserts: statistics, and the visibility map that
         # lets the (d) INCLUDE (c, f, e) index answer region queries without touching the heap.
         with engine_for(settings.catalog_url).connect() as conn:
@@ -119,6 +108,7 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
                 latency[f"GET {endpoint}"] = _percentiles(times)
         return {
             "grains": n_grains,
+            "grains_stored": int(stored),
             "database": "postgresql",
             "insert": {"grains_per_s": n_grains / insert_s, "seconds": insert_s,
                        "bytes_per_grain": float(mesh_bytes), "batch_size": 128},

@@ -34,6 +34,6 @@ def test_bench_catalog_runs_on_postgres():
     result = CliRunner().invoke(app, ["bench", "catalog", "--grains", "300", "--requests", "5", "--json"])
     assert result.exit_code == 0, result.output
     out = json.loads(result.output[result.output.index("{"):])
-    assert out["grains"] == 300 and out["insert"]["bytes_per_grain"] > 1000
+    assert out["grains"] == out["grains_stored"] == 300 and out["insert"]["bytes_per_grain"] > 1000
     assert set(out["latency"]) == {"GET /grains", "GET /stats"}
     assert all(v["requests"] == 5 for v in out["latency"].values())
