@@ -4,8 +4,9 @@ Bounded: at most MAX_EXAMPLES generated cases per operation, derandomised (fixed
 same cases every time. Checks: no 5xx, status codes, content types, headers and bodies conform to the
 document, schema-invalid requests are refused. One check is left out: "schema-valid data accepted",
 since the API refuses with 422 what a JSON schema cannot express (an unknown model name, d_min > d_max,
-cfe given with c_min): those refusals are tested by name in tests/api/test_validation.py. Nothing consumes the generation queue: accepted jobs stay queued and are dropped with the
-scratch database.
+cfe given with c_min): those refusals are tested by name in tests/api/test_api_validation.py.
+Nothing consumes the generation queue: accepted jobs stay queued and are dropped with the scratch
+database.
 """
 
 from __future__ import annotations
