@@ -52,3 +52,20 @@ def test_rejects_unusable_references():
         chance_gaps([0.2], 10, tolerance=0.055)
     with pytest.raises(ValueError):
         chance_gaps([0.2, -0.1], 10, tolerance=0.055)
+
+
+def test_the_999_band_holds_the_5_95_band_and_the_out_of_range_count():
+    law = size_quantile(SizeParams())
+    ref = target_sizes(np.random.default_rng(3), 600, SizeParams())
+    res = chance_gaps(ref, 600, tolerance=0.055, size_law=law, draws=4000, seed=2)
+    for k, (lo, hi) in res["gap_999"].items():
+        lo5, hi95 = res["gap_5_95"][k]
+        assert lo <= lo5 <= hi95 <= hi, k
+    # out of range: the count of generated grains beyond the reference's range is Binomial(600, q), q the
+    # law's mass outside [min, max]; its 99.9th percentile
+    from scipy.stats import binom
+
+    u = np.linspace(0.0, 1.0, 200_001)
+    cdf = np.interp([ref.min(), ref.max()], law(u), u)
+    expected = binom.ppf(0.999, 600, 1 - (cdf[1] - cdf[0]))
+    assert abs(res["out_of_range_p999"] - expected) <= 2
