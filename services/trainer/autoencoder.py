@@ -22,7 +22,9 @@ CHECKPOINT = "autoencoder_ckpt.pt"
 
 
 def prepare(points_mm: np.ndarray, features: np.ndarray, scale_mm: float, seed: int, train_fraction: float = 0.8):
-    """Normalised, rotation-augmented inputs and targets, split 80/20.
+    """Normalised, rotation-augmented inputs and targets, the grains split 80/20.
+
+    The split is by grain, before the augmentation: no rotated copy of a validation grain is trained on.
 
     Parameters
     ----------
@@ -30,14 +32,17 @@ def prepare(points_mm: np.ndarray, features: np.ndarray, scale_mm: float, seed: 
 
     Returns
     -------
-    dict with `train_x` (Nt, 11, n), `train_y` (Nt, n, 3), `val_x`, `val_y` (float32 tensors).
+    dict with `train_x` (Nt, 11, n), `train_y` (Nt, n, 3), `val_x`, `val_y` (float32 tensors) and
+    `train_grains`, `val_grains` (indices into points_mm).
     """
     rng = np.random.default_rng(seed)
-    clouds = preprocess.augment_rotations(preprocess.normalise(points_mm, scale_mm), rng)
-    inputs = preprocess.model_inputs(clouds, features)
-    train, val = preprocess.split_indices(len(clouds), train_fraction, rng)
-    t = torch.from_numpy
-    return {"train_x": t(inputs[train]), "train_y": t(clouds[train]), "val_x": t(inputs[val]), "val_y": t(clouds[val])}
+    train_grains, val_grains = preprocess.split_indices(len(points_mm), train_fraction, rng)
+    out = {"train_grains": train_grains, "val_grains": val_grains}
+    for name, grains in (("train", train_grains), ("val", val_grains)):
+        clouds = preprocess.augment_rotations(preprocess.normalise(points_mm[grains], scale_mm), rng)
+        out[f"{name}_x"] = torch.from_numpy(preprocess.model_inputs(clouds, features))
+        out[f"{name}_y"] = torch.from_numpy(clouds)
+    return out
 
 
 @torch.no_grad()
@@ -177,11 +182,13 @@ def train_autoencoder(
         "train_chamfer": train_eval["chamfer"], "val_chamfer": val_eval["chamfer"],
         "train_chamfer_mm2": train_eval["chamfer"] * scale**2, "val_chamfer_mm2": val_eval["chamfer"] * scale**2,
         "val_size_ratio": val_eval["size_ratio"],
-        "reconstruction": reconstruction_sizes(model, points, feats, scale),
+        "split": "grains", "validation_grains": [int(i) for i in data["val_grains"]],
+        "reconstruction": reconstruction_sizes(model, points[data["train_grains"]], feats, scale),
+        "reconstruction_validation": reconstruction_sizes(model, points[data["val_grains"]], feats, scale),
     }
     # decoder size calibration: a Chamfer-trained decoder pulls extreme points in, so its grains
-    # come out small in D by a factor measured here on the training grains; sizes in mm are
-    # divided by it (C, F, E are scale-free and unaffected)
+    # come out small in D by a factor measured here on the training split (and reported on the
+    # validation split); sizes in mm are divided by it (C, F, E are scale-free and unaffected)
     size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 size_correction=size_correction, n_points=n,

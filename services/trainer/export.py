@@ -16,7 +16,7 @@ from onnx import helper, numpy_helper
 from sandgen.model.autoencoder import Decoder, LATENT_DIM
 from sandgen.model.card import load_weights, read_card, round_to_half, update_card
 from sandgen.model.denoisers import build_denoiser
-from services.trainer.diffusion import load_autoencoder
+from sandgen.model.encoding import load_autoencoder
 
 OPSET = 17
 

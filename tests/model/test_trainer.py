@@ -10,7 +10,8 @@ from sandgen.data.folder import load_points
 from sandgen.model.card import read_card
 from services.trainer.autoencoder import CHECKPOINT as AE_CKPT, train_autoencoder
 from services.trainer.common import model_version
-from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, encode_grains, learning_rate, train_diffusion
+from sandgen.model.encoding import encode_grains
+from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, learning_rate, train_diffusion
 
 
 def test_autoencoder_run_resumes_where_it_stopped(grain_folder, tiny_model_dir, tmp_path):
@@ -24,7 +25,11 @@ def test_autoencoder_run_resumes_where_it_stopped(grain_folder, tiny_model_dir, 
     ckpt = torch.load(run_dir / AE_CKPT, weights_only=False)
     assert [h["epoch"] for h in ckpt["history"]] == [1, 2]
     card = read_card(model_dir)
-    assert card["training"]["autoencoder"]["train_clouds"] == round(0.8 * 96)
+    block = card["training"]["autoencoder"]
+    # split by grain: 38 of the 48 grains train, each as itself and one rotated copy; the rest validate
+    assert block["split"] == "grains" and block["train_clouds"] == 2 * 38 and block["val_clouds"] == 2 * 10
+    assert len(block["validation_grains"]) == 10 and len(set(block["validation_grains"])) == 10
+    assert "D_ratio_median" in block["reconstruction_validation"]
     np.testing.assert_array_equal(np.load(model_dir / "node2vec.npy"), np.load(tiny_model_dir / "node2vec.npy"))
 
 
