@@ -1,4 +1,4 @@
-"""`sandgen` commands of the model area: train, export, generate, compare, bench sampling."""
+"""`sandgen` commands of the model area: train, export, generate, compare, bench sampling and fidelity."""
 
 from __future__ import annotations
 
@@ -249,5 +249,58 @@ def bench_sampling_cmd(
     emit(res, as_json, "\n".join(lines))
 
 
+README_MARKS = ("<!-- fidelity table: begin -->", "<!-- fidelity table: end -->")
+
+
+def _replace_marked(path: Path, table: str, command: str) -> None:
+    """Put the table between the README's fidelity marks (the marks must be there)."""
+    text = path.read_text(encoding="utf-8")
+    begin, end = README_MARKS
+    if begin not in text or end not in text:
+        fail(f"{path} has no {begin} ... {end} block to fill")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    path.write_text(f"{head}{begin}\n`{command}`:\n\n{table}\n{end}{tail}", encoding="utf-8")
+
+
+def bench_fidelity_cmd(
+    seeds: str = typer.Option(..., "--seeds", help="Comma-separated evaluation seeds that no training or tuning used."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Model directory (default: the shipped model)."),
+    reference: Path = typer.Option(Path("data/f50"), "--reference", help="The model's training grains."),
+    n: int = typer.Option(1536, "--n", help="Grains generated per seed."),
+    backend: str = typer.Option("onnx", "--backend", help="onnx | torch"),
+    threads: Optional[int] = typer.Option(None, "--threads", help="Compute threads."),
+    readme: Optional[Path] = typer.Option(None, "--readme", help="Write the table into this file's fidelity block."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write the report here as JSON too."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """The fidelity acceptance, measured: per seed the KS of D, C, F, E, V/D^3 and convexity against
+    their 0.1 % critical value, the size statistics against chance's 99.9 % band, the out-of-range count;
+    and the decoder on the validation grains."""
+    from sandgen.jsonio import to_json
+    from sandgen.model.fidelity import markdown_table
+    from sandgen.runtime.fidelity_bench import bench_fidelity
+
+    try:
+        seed_list = [int(s) for s in seeds.split(",") if s.strip()]
+    except ValueError:
+        fail(f"--seeds must be comma-separated integers, got {seeds!r}")
+    if not (reference / "manifest.csv").is_file():
+        fail(f"{reference} is not a grain folder (make it with: sandgen synth --n 1542 --seed 0 --out {reference})")
+    try:
+        res = bench_fidelity(model, reference, seed_list, n=n, backend=backend, threads=threads,
+                             progress=progress_enabled())
+    except (ValueError, FileNotFoundError, RuntimeError) as exc:
+        fail(str(exc))
+    table = markdown_table(res)
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(to_json(res) + "\n", encoding="utf-8")
+    if readme is not None:
+        _replace_marked(readme, table, f"sandgen bench fidelity --seeds {seeds} --n {n} --reference {reference}")
+    emit(res, as_json, table)
+
+
 def _register_bench(bench: typer.Typer) -> None:
     bench.command("sampling")(bench_sampling_cmd)
+    bench.command("fidelity")(bench_fidelity_cmd)

@@ -1,0 +1,82 @@
+"""`sandgen bench fidelity`: the fidelity acceptance (sandgen.model.fidelity) of a model, measured.
+
+Per seed, n grains from the model's default sampler are compared with the reference grains (the
+model's training set); the decoder is judged on the validation grains the autoencoder never saw.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from sandgen.model import fidelity
+from sandgen.model.chance import chance_gaps
+from sandgen.model.evaluation import SIZE_TOLERANCE
+
+
+def _measure(points_mm: np.ndarray, progress: bool = False) -> list[dict]:
+    """Mesh and measure decoded point clouds as the workers do (one metrics row per grain)."""
+    from tqdm.auto import tqdm
+
+    from sandgen.geometry.meshing import mesh_points
+    from sandgen.geometry.metrics import grain_metrics
+
+    rows = []
+    for pts in tqdm(points_mm, desc="meshing", unit="grain", disable=not progress):
+        mesh = mesh_points(pts)
+        if mesh.outcome == "failed":
+            raise RuntimeError("a reconstruction could not be meshed")
+        rows.append(grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight))
+    return rows
+
+
+def decoder_block(sampler, reference_dir: Path, progress: bool = False) -> dict:
+    """decoder_checks of the sampler's autoencoder on the reference's validation grains."""
+    from sandgen.data.folder import load_points, read_manifest
+    from sandgen.model.encoding import encode_grains
+
+    _, rows = read_manifest(reference_dir)
+    held, split = fidelity.validation_grains(sampler.card, len(rows))
+    if not held:
+        raise ValueError(f"the model in {sampler.model_dir} has no validation grains in {reference_dir}")
+    points = load_points(reference_dir)[held]
+    reconstructed = _measure(sampler.decode_mm(encode_grains(sampler.model_dir, points)), progress)
+    return {**fidelity.decoder_checks([rows[i] for i in held], reconstructed), "split": split}
+
+
+def bench_fidelity(model_dir: Path | None, reference_dir: Path, seeds: list[int], n: int = 1536,
+                   backend: str = "onnx", threads: int | None = None, chance_draws: int = fidelity.CHANCE_DRAWS,
+                   progress: bool = False) -> dict:
+    """The acceptance table's figures: per seed the three checks, and the decoder block.
+
+    Parameters
+    ----------
+    model_dir : the model (None = the shipped one); reference_dir : its training grains (a grain folder
+    whose manifest carries D C F E volume convexity); seeds : evaluation seeds no tuning used; n : grains
+    per seed, with the model's default sampler and steps.
+    """
+    from sandgen.data.folder import read_grain_folder
+    from sandgen.data.synth import recorded_size_law
+    from sandgen.runtime.pipeline import make_grains
+    from sandgen.runtime.sampler import load_sampler
+
+    if not seeds:
+        raise ValueError("give at least one evaluation seed")
+    sampler = load_sampler(model_dir, backend=backend, threads=threads)
+    ref = read_grain_folder(reference_dir)
+    ref_d = np.array([float(r["D"]) for r in ref.manifest])
+    chance = chance_gaps(ref_d, n, SIZE_TOLERANCE, size_law=recorded_size_law(ref.meta), draws=chance_draws)
+    per_seed = []
+    for seed in seeds:
+        grains = make_grains(sampler, n, seed, progress=progress)
+        per_seed.append({"seed": seed, "checks": fidelity.sample_checks([g.metrics for g in grains], ref.manifest,
+                                                                        chance)})
+    decoder = decoder_block(sampler, reference_dir, progress)
+    return {"model_version": sampler.model_version, "model_dir": str(sampler.model_dir),
+            "reference_dir": str(reference_dir), "n": n, "backend": backend,
+            "sampler": sampler.default_sampler, "steps": sampler.default_steps,
+            "chance": {"method": chance["method"], "draws": chance["draws"], "gap_999": chance["gap_999"],
+                       "out_of_range_p999": chance["out_of_range_p999"]},
+            "seeds": per_seed, "decoder": decoder,
+            "passed": all(s["checks"]["passed"] for s in per_seed) and decoder["passed"]}
