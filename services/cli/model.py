@@ -20,6 +20,7 @@ def train_autoencoder_cmd(
     epochs: Optional[int] = typer.Option(None, help="Override the preset's epochs."),
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
+    loss: Optional[str] = typer.Option(None, help="Override the preset's loss: chamfer, vertex or vertex+chamfer."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop after the epoch that ends past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads (1 keeps a core free for other work)."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -27,7 +28,7 @@ def train_autoencoder_cmd(
     resume: bool = typer.Option(True, help="Continue from the run's checkpoint when there is one."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Train the point-cloud autoencoder (Chamfer loss) and write autoencoder.pt, node2vec.npy, model.json."""
+    """Train the point-cloud autoencoder and write autoencoder.pt, node2vec.npy, model.json."""
     from sandgen.model.presets import PRESETS
     from services.trainer.autoencoder import train_autoencoder
 
@@ -37,7 +38,7 @@ def train_autoencoder_cmd(
         fail(f"{data} is not a grain folder (no manifest.csv)")
     try:
         block = train_autoencoder(data, out, preset=preset, run_dir=runs, epochs=epochs, batch_size=batch_size, lr=lr,
-                                  max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                  loss=loss, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     emit(block, as_json, f"autoencoder: {block['epochs']} epochs, val Chamfer {block['val_chamfer']:.3e} "
@@ -52,6 +53,7 @@ def train_diffusion_cmd(
     steps: Optional[int] = typer.Option(None, help="Override the preset's training steps."),
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
+    loss: Optional[str] = typer.Option(None, help="Override the preset's loss: chamfer, vertex or vertex+chamfer."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),

@@ -1,4 +1,10 @@
-"""Training of the point-cloud autoencoder (Chamfer loss, Adam, ReduceLROnPlateau), resumable."""
+"""Training of the point-cloud autoencoder (Adam, ReduceLROnPlateau), resumable.
+
+The loss is the preset's `loss`: `chamfer` (the paper's), `vertex` (mean squared distance of vertex i
+to target vertex i: every grain is in template order, so the targets are ordered point sets) or
+`vertex+chamfer` (their sum). A decoder trained with a per-vertex term is ordered on the template:
+its card says `meshing: template` and its clouds are meshed with the template's triangles.
+"""
 
 from __future__ import annotations
 
@@ -45,18 +51,33 @@ def prepare(points_mm: np.ndarray, features: np.ndarray, scale_mm: float, seed: 
     return out
 
 
+LOSSES = ("chamfer", "vertex", "vertex+chamfer")
+
+
+def reconstruction_loss(rec: torch.Tensor, tgt: torch.Tensor, kind: str) -> torch.Tensor:
+    """Per-cloud loss (B,) of reconstructions (B, n, 3) against targets in the same vertex order."""
+    if kind not in LOSSES:
+        raise ValueError(f"unknown autoencoder loss {kind!r}: one of {', '.join(LOSSES)}")
+    vertex = (rec - tgt).pow(2).sum(-1).mean(1) if "vertex" in kind else 0.0
+    return vertex + (chamfer(rec, tgt) if "chamfer" in kind else 0.0)
+
+
 @torch.no_grad()
-def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, batch_size: int = 128) -> dict:
-    """Mean Chamfer distance (model units squared) and mean size ratio (RMS radius, recon / input)."""
+def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, loss: str = "chamfer",
+             batch_size: int = 128) -> dict:
+    """Mean Chamfer distance and training loss (model units squared), mean size ratio (RMS radius,
+    recon / input)."""
     model.eval()
-    cd, ratio = [], []
+    cd, value, ratio = [], [], []
     for i in range(0, len(x), batch_size):
         rec = model(x[i : i + batch_size])
         tgt = y[i : i + batch_size]
         cd.append(chamfer(rec, tgt))
+        value.append(reconstruction_loss(rec, tgt, loss))
         rms = lambda p: (p - p.mean(1, keepdim=True)).pow(2).sum(-1).mean(1).sqrt()
         ratio.append(rms(rec) / rms(tgt))
-    return {"chamfer": float(torch.cat(cd).mean()), "size_ratio": float(torch.cat(ratio).mean())}
+    return {"chamfer": float(torch.cat(cd).mean()), "loss": float(torch.cat(value).mean()),
+            "size_ratio": float(torch.cat(ratio).mean())}
 
 
 @torch.no_grad()
@@ -88,6 +109,7 @@ def train_autoencoder(
     epochs: int | None = None,
     batch_size: int | None = None,
     lr: float | None = None,
+    loss: str | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -100,7 +122,7 @@ def train_autoencoder(
     ----------
     data_dir : grain folder of the training grains (one vertex count, template connectivity).
     model_dir : model directory to write; run_dir : checkpoints and log (default runs/<model name>).
-    epochs, batch_size, lr : override the preset's; max_minutes : stop after the epoch that ends past this many minutes of this call.
+    epochs, batch_size, lr, loss : override the preset's (loss: one of LOSSES); max_minutes : stop after the epoch that ends past this many minutes of this call.
     threads : torch threads; seed : split, augmentation and shuffling; resume : continue a checkpoint.
 
     Returns
@@ -112,6 +134,8 @@ def train_autoencoder(
     epochs = epochs or cfg["epochs"]
     batch_size = batch_size or cfg["batch_size"]
     lr = lr or cfg["lr"]
+    loss_kind = loss or cfg.get("loss", "chamfer")
+    reconstruction_loss(torch.zeros(1, 1, 3), torch.zeros(1, 1, 3), loss_kind)  # an unknown loss fails here
     model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
     points = load_points(data_dir)
     n = points.shape[1]
@@ -149,34 +173,35 @@ def train_autoencoder(
         total = 0.0
         for i in range(0, n_train, batch_size):
             idx = order[i : i + batch_size]
-            loss = chamfer(model(data["train_x"][idx]), data["train_y"][idx]).mean()
+            loss = reconstruction_loss(model(data["train_x"][idx]), data["train_y"][idx], loss_kind).mean()
             opt.zero_grad()
             loss.backward()
             opt.step()
             total += float(loss.detach()) * len(idx)
-        val = evaluate(model, data["val_x"], data["val_y"])
-        sched.step(val["chamfer"])
-        record = {"epoch": epoch + 1, "train_chamfer": total / n_train, "val_chamfer": val["chamfer"],
-                  "val_size_ratio": val["size_ratio"], "lr": opt.param_groups[0]["lr"]}
+        val = evaluate(model, data["val_x"], data["val_y"], loss_kind)
+        sched.step(val["loss"])
+        record = {"epoch": epoch + 1, "train_loss": total / n_train, "val_loss": val["loss"],
+                  "val_chamfer": val["chamfer"], "val_size_ratio": val["size_ratio"], "lr": opt.param_groups[0]["lr"]}
         history.append(record)
-        if best is None or val["chamfer"] < best["val_chamfer"]:
+        if best is None or val["loss"] < best.get("val_loss", best["val_chamfer"]):
             best = {**record, "state": {k: v.clone() for k, v in model.state_dict().items()}}
         wall = time.perf_counter() - started
         save_checkpoint(run_dir / CHECKPOINT, {"model": model.state_dict(), "optimizer": opt.state_dict(),
                                                "scheduler": sched.state_dict(), "epoch": epoch + 1,
                                                "history": history, "wall_s": wall, "best": best, "node2vec": feats})
-        bar.set_postfix(train=f"{record['train_chamfer']:.2e}", val=f"{val['chamfer']:.2e}", size=f"{val['size_ratio']:.3f}")
+        bar.set_postfix(train=f"{record['train_loss']:.2e}", val=f"{val['loss']:.2e}", size=f"{val['size_ratio']:.3f}")
         with open(run_dir / "autoencoder.log", "a") as log:
             log.write(f"{record}\n")
         if deadline is not None and time.perf_counter() > deadline:
             break
 
     model.load_state_dict(best["state"])
-    train_eval = evaluate(model, data["train_x"], data["train_y"])
-    val_eval = evaluate(model, data["val_x"], data["val_y"])
+    train_eval = evaluate(model, data["train_x"], data["train_y"], loss_kind)
+    val_eval = evaluate(model, data["val_x"], data["val_y"], loss_kind)
     save_weights(model, model_dir / "autoencoder.pt", half=False)
     block = {
         "epochs": history[-1]["epoch"], "best_epoch": best["epoch"], "batch_size": batch_size, "lr": lr,
+        "loss": loss_kind, "train_loss": train_eval["loss"], "val_loss": val_eval["loss"],
         "wall_s": round(wall, 1), "threads": threads,
         "train_clouds": n_train, "val_clouds": len(data["val_x"]),
         "train_chamfer": train_eval["chamfer"], "val_chamfer": val_eval["chamfer"],
@@ -192,5 +217,6 @@ def train_autoencoder(
     size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 size_correction=size_correction, n_points=n,
+                meshing="ball_pivoting" if loss_kind == "chamfer" else "template",
                 training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
     return block

@@ -96,3 +96,19 @@ def test_concurrent_threads_are_serialised_not_fatal():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=240)
     assert run.returncode == 0, run.stderr[-2000:]
     assert run.stdout.split() == ["45", "45"]
+
+
+def test_template_path_keeps_an_ordered_star_shaped_cloud_on_its_triangles():
+    verts, faces = synth_grains(2, seed=4)
+    mesh = mesh_points(verts[0], faces)
+    assert mesh.outcome == "template" and mesh.watertight
+    np.testing.assert_array_equal(mesh.faces, faces)
+    np.testing.assert_allclose(mesh.vertices, verts[0])
+
+
+def test_template_path_refuses_a_folded_cloud_and_falls_back():
+    verts, faces = synth_grains(1, seed=5)
+    folded = verts[0].copy()
+    folded[[0, 300]] = folded[[300, 0]]  # two far vertices swapped: their template faces fold over
+    mesh = mesh_points(folded, faces)
+    assert mesh.outcome in ("ball_pivoting", "repaired") and mesh.watertight

@@ -8,9 +8,9 @@ import torch
 
 from sandgen.data.folder import load_points
 from sandgen.model.card import read_card
+from sandgen.model.encoding import encode_grains
 from services.trainer.autoencoder import CHECKPOINT as AE_CKPT, train_autoencoder
 from services.trainer.common import model_version
-from sandgen.model.encoding import encode_grains
 from services.trainer.diffusion import CHECKPOINT as DIFF_CKPT, learning_rate, train_diffusion
 
 
@@ -105,3 +105,22 @@ def test_model_version_names_the_weights(tmp_path):
     v1, v2 = model_version("cpu", "78eadbf93ab1", [a]), model_version("cpu", "78eadbf93ab1", [b])
     assert v1.startswith("sandgen-") and "-cpu-78eadbf9-" in v1
     assert v1 != v2 and v1 == model_version("cpu", "78eadbf93ab1", [a])
+
+
+def test_a_per_vertex_loss_makes_a_template_ordered_decoder(grain_folder, tiny_model_dir, tmp_path):
+    from sandgen.runtime.pipeline import template_faces_for
+    from services.trainer.autoencoder import reconstruction_loss
+
+    model_dir = tmp_path / "vertex"
+    model_dir.mkdir()
+    shutil.copy(tiny_model_dir / "node2vec.npy", model_dir)
+    block = train_autoencoder(grain_folder, model_dir, preset="tiny", run_dir=tmp_path / "runs", epochs=1,
+                              loss="vertex", progress=False)
+    card = read_card(model_dir)
+    assert block["loss"] == "vertex" and card["meshing"] == "template"
+    assert template_faces_for(card).shape == (2 * 600 - 4, 3)
+    assert read_card(tiny_model_dir)["meshing"] == "ball_pivoting" and template_faces_for(read_card(tiny_model_dir)) is None
+    a, b = torch.zeros(2, 4, 3), torch.ones(2, 4, 3)
+    assert reconstruction_loss(a, b, "vertex").tolist() == [3.0, 3.0]
+    with pytest.raises(ValueError, match="unknown autoencoder loss"):
+        train_autoencoder(grain_folder, model_dir, preset="tiny", epochs=1, loss="l1", progress=False)

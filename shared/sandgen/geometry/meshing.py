@@ -1,6 +1,12 @@
 """Surface reconstruction of a grain's point cloud.
 
-Primary path (the paper's): PyMeshLab normals from the 5 nearest neighbours, ball pivoting, close
+Template path (outcome ``template``), for ordered clouds whose vertex i lies along template
+direction i (a decoder trained with a per-vertex loss): the template's own triangles, accepted only
+when every face is oriented outward seen from the centroid or the minimum-sphere centre. Each face
+then covers its own cone from that centre and the cones of a sphere triangulation tile space once,
+so the surface is closed and free of self-intersections by construction; otherwise the paths below.
+
+Paper's path: PyMeshLab normals from the 5 nearest neighbours, ball pivoting, close
 holes. The result is accepted (outcome ``ball_pivoting``) only when it is watertight (every edge
 shared by two faces of opposite winding), is one closed genus-0 surface (F = 2V - 4), has positive
 volume and keeps at least 99 % of the input points (ball pivoting may skip a few points; those are
@@ -37,7 +43,7 @@ from sandgen.geometry.metrics import is_watertight, volume
 from sandgen.geometry.sphere import min_sphere
 from sandgen.geometry.template import orient_outward
 
-OUTCOMES = ("ball_pivoting", "repaired", "failed")
+OUTCOMES = ("template", "ball_pivoting", "repaired", "failed")
 _PYMESHLAB_LOCK = threading.Lock()
 MIN_KEPT = 0.99  # smallest fraction of the points a ball-pivoting mesh may keep
 
@@ -135,16 +141,17 @@ def radial_triangulation(points: np.ndarray, centre: np.ndarray) -> np.ndarray |
     return faces if _star_ok(points, faces, centre) else None
 
 
-def mesh_points(points: np.ndarray) -> MeshResult:
+def mesh_points(points: np.ndarray, template_faces: np.ndarray | None = None) -> MeshResult:
     """Mesh a grain point cloud (main thread only, see module docstring).
 
     Parameters
     ----------
     points : (n, 3) float, mm, finite, n >= 4.
+    template_faces : (2n-4, 3) faces of the template the points are ordered on, or None (unordered).
 
     Returns
     -------
-    MeshResult with outcome ``ball_pivoting``, ``repaired`` or ``failed``.
+    MeshResult with outcome ``template``, ``ball_pivoting``, ``repaired`` or ``failed``.
     """
     p = np.asarray(points, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3 or len(p) < 4:
@@ -152,6 +159,14 @@ def mesh_points(points: np.ndarray) -> MeshResult:
     if not np.all(np.isfinite(p)):
         raise ValueError("points contain NaN or infinite coordinates")
     centroid = p.mean(axis=0)
+
+    if template_faces is not None:
+        faces = np.asarray(template_faces, dtype=np.int64)
+        if faces.max() >= len(p):
+            raise ValueError(f"template faces index {faces.max() + 1} vertices, the cloud has {len(p)}")
+        for centre in (centroid, min_sphere(p)[0]):
+            if _star_ok(p, faces, centre):
+                return MeshResult(p.copy(), faces.copy(), "template", True)
 
     v, f = ball_pivoting(p)
     kept = len(v) >= MIN_KEPT * len(p)

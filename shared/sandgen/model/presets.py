@@ -11,19 +11,19 @@ import copy
 
 PRESETS = {
     "paper": {
-        "autoencoder": {"epochs": 1000, "batch_size": 16, "lr": 1e-3},
+        "autoencoder": {"epochs": 1000, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},
         "denoiser": {"kind": "unet", "base": 32, "mults": [1, 2, 4, 8], "attention": [32, 16, 8], "time_dim": 128},
         "diffusion": {"steps": 100_000, "batch_size": 128, "lr": 1e-4, "ema": 0.9999, "timesteps": 1000},
         "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
-        "autoencoder": {"epochs": 300, "batch_size": 16, "lr": 1e-3},
+        "autoencoder": {"epochs": 300, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000},
         "sampling": {"default_sampler": "ddim", "default_steps": 50},
     },
     "tiny": {
-        "autoencoder": {"epochs": 2, "batch_size": 16, "lr": 1e-3},
+        "autoencoder": {"epochs": 2, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},
         "denoiser": {"kind": "mlp", "hidden": 64, "blocks": 1, "time_dim": 32},
         "diffusion": {"steps": 30, "batch_size": 16, "lr": 1e-3, "ema": 0.9, "timesteps": 1000},
         "sampling": {"default_sampler": "ddim", "default_steps": 10},

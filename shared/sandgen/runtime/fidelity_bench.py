@@ -15,16 +15,18 @@ from sandgen.model.chance import chance_gaps
 from sandgen.model.evaluation import SIZE_TOLERANCE
 
 
-def _measure(points_mm: np.ndarray, progress: bool = False) -> list[dict]:
+def _measure(points_mm: np.ndarray, card: dict, progress: bool = False) -> list[dict]:
     """Mesh and measure decoded point clouds as the workers do (one metrics row per grain)."""
     from tqdm.auto import tqdm
 
     from sandgen.geometry.meshing import mesh_points
     from sandgen.geometry.metrics import grain_metrics
+    from sandgen.runtime.pipeline import template_faces_for
 
+    faces = template_faces_for(card)
     rows = []
     for pts in tqdm(points_mm, desc="meshing", unit="grain", disable=not progress):
-        mesh = mesh_points(pts)
+        mesh = mesh_points(pts, faces)
         if mesh.outcome == "failed":
             raise RuntimeError("a reconstruction could not be meshed")
         rows.append(grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight))
@@ -41,7 +43,7 @@ def decoder_block(sampler, reference_dir: Path, progress: bool = False) -> dict:
     if not held:
         raise ValueError(f"the model in {sampler.model_dir} has no validation grains in {reference_dir}")
     points = load_points(reference_dir)[held]
-    reconstructed = _measure(sampler.decode_mm(encode_grains(sampler.model_dir, points)), progress)
+    reconstructed = _measure(sampler.decode_mm(encode_grains(sampler.model_dir, points)), sampler.card, progress)
     return {**fidelity.decoder_checks([rows[i] for i in held], reconstructed), "split": split}
 
 

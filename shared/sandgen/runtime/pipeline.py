@@ -17,7 +17,7 @@ class Grain:
     """One generated grain.
 
     points : (n, 3) float32 sampled points, mm; vertices (v, 3) and faces (m, 3) its mesh, mm;
-    metrics : geometry.metrics.grain_metrics dict; outcome : meshing outcome (ball_pivoting, repaired);
+    metrics : geometry.metrics.grain_metrics dict; outcome : meshing outcome (geometry.meshing.OUTCOMES);
     sample_index : position in the job's draw order (0..n-1).
     """
 
@@ -32,6 +32,16 @@ class Grain:
 def _redraw_seed(seed: int, index: int, attempt: int) -> int:
     """The seed of the `attempt`-th redraw of grain `index` of a draw seeded `seed`."""
     return int(np.random.SeedSequence([int(seed), int(index), int(attempt), 0x5EED]).generate_state(1)[0])
+
+
+def template_faces_for(card: dict) -> np.ndarray | None:
+    """The template's faces when the model's decoder is ordered on the template (card `meshing` is
+    `template`: trained with a per-vertex loss), else None: its clouds are meshed as unordered points."""
+    if card.get("meshing") != "template":
+        return None
+    from sandgen.geometry.template import sphere_template
+
+    return sphere_template(int(card["n_points"])).faces
 
 
 def make_grains(
@@ -63,12 +73,13 @@ def make_grains(
 
     if sampler is None:
         sampler = load_sampler(model_dir, backend=backend)
+    template_faces = template_faces_for(sampler.card)
     points = sampler.sample(n, seed, steps=steps, sampler=sampler_name, batch_size=batch_size, progress=progress)
     grains = []
     for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
         pts = points[i]
         for attempt in range(MAX_TRIES + 1):
-            mesh = mesh_points(pts)
+            mesh = mesh_points(pts, template_faces)
             if mesh.outcome != "failed":
                 break
             if attempt == MAX_TRIES:
