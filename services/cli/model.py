@@ -1,4 +1,4 @@
-"""`sandgen` commands of the model area: train, export, generate, compare, bench sampling and fidelity."""
+"""`sandgen` commands of the model area: train, export, generate, compare, bench sampling, fidelity and latents."""
 
 from __future__ import annotations
 
@@ -303,6 +303,44 @@ def bench_fidelity_cmd(
     emit(res, as_json, table)
 
 
+def bench_latents_cmd(
+    model: Optional[Path] = typer.Option(None, "--model", help="Model directory (default: the shipped model)."),
+    reference: Path = typer.Option(Path("data/f50"), "--reference", help="The model's training grains."),
+    n: int = typer.Option(768, "--n", help="Latents generated with the model's default sampler."),
+    seed: int = typer.Option(5, "--seed", help="Seed of the generated and re-noised latents."),
+    renoise: str = typer.Option("250,500,750,999", "--renoise", help="Comma-separated re-noising steps t*."),
+    n_renoise: int = typer.Option(512, "--n-renoise", help="Training latents re-noised per step."),
+    backend: str = typer.Option("onnx", "--backend", help="onnx | torch"),
+    threads: Optional[int] = typer.Option(None, "--threads", help="Compute threads."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Where the spread is lost: generated latents' spread by channel group against the training
+    latents', and training latents noised to t* and denoised back."""
+    from sandgen.runtime.latent_diagnostics import bench_latents
+
+    try:
+        steps = tuple(int(t) for t in renoise.split(",") if t.strip())
+    except ValueError:
+        fail(f"--renoise must be comma-separated integers, got {renoise!r}")
+    if not (reference / "manifest.csv").is_file():
+        fail(f"{reference} is not a grain folder (make it with: sandgen synth --n 1542 --seed 0 --out {reference})")
+    try:
+        res = bench_latents(model, reference, n=n, seed=seed, t_stars=steps, n_renoise=n_renoise, backend=backend,
+                            threads=threads, progress=progress_enabled())
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+
+    def line(label: str, r: dict) -> str:
+        parts = [f"{k} {v['spread_ratio_median']:.3f} ({v['channels']})" for k, v in r.items()
+                 if isinstance(v, dict) and v["spread_ratio_median"] is not None]
+        return f"{label}: spread ratio by group " + ", ".join(parts) + f"; distance to mean {r['distance_to_mean_ratio']:.3f}"
+
+    lines = [line(f"generated ({n}, seed {seed})", res["generated_spread"])]
+    lines += [line(f"re-noised to t*={t}", r) for t, r in res["renoised"]["by_step"].items()]
+    emit(res, as_json, "\n".join(lines))
+
+
 def _register_bench(bench: typer.Typer) -> None:
     bench.command("sampling")(bench_sampling_cmd)
     bench.command("fidelity")(bench_fidelity_cmd)
+    bench.command("latents")(bench_latents_cmd)

@@ -25,13 +25,15 @@ def _call(denoise, diffusion: GaussianDiffusion, x: torch.Tensor, step: int):
 
 
 @torch.no_grad()
-def ancestral(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator, steps=None, progress=False):
+def ancestral(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator, steps=None, progress=False,
+              start=None):
     """Ancestral sampling with the learned variance over every step of `diffusion` (the paper's, T = 1000).
 
-    `steps` is ignored (all of the process's steps are taken).
+    `steps` is ignored (all of the process's steps are taken). `start` = (x_t (B, D) tensor, t) begins
+    the reverse process at step t from x_t instead of at T - 1 from noise.
     """
-    x = _normal(rng, tuple(shape))
-    for step in tqdm(range(diffusion.num_timesteps - 1, -1, -1), disable=not progress, desc="sampling", leave=False):
+    x, first = (_normal(rng, tuple(shape)), diffusion.num_timesteps - 1) if start is None else start
+    for step in tqdm(range(int(first), -1, -1), disable=not progress, desc="sampling", leave=False):
         t, eps, v = _call(denoise, diffusion, x, step)
         out = diffusion.p_mean_variance(eps, v, x, t, clamp_variance=True)
         x = out["mean"]
