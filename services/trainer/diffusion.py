@@ -78,7 +78,7 @@ def train_diffusion(
     z = encode_grains(model_dir, points)
     # per-channel mean, one scalar scale: the channel means spread far more than the grains vary
     # within a channel, so a scalar mean would leave the data a small wiggle around a large offset;
-    # a per-channel scale would amplify channels of tiny variance (measured: docs/experiments.md)
+    # a per-channel scale would amplify channels of tiny variance (tried: more under-dispersed, not less)
     latent_mean = z.mean(axis=0).astype(np.float32)
     latent_std = float((z - latent_mean).std())
     np.save(model_dir / LATENT_MEAN, latent_mean)
