@@ -142,3 +142,14 @@ def load_points(directory: str | Path) -> np.ndarray:
     if len(counts) != 1:
         raise ValueError(f"grains have different vertex counts: {sorted(counts)[:5]}")
     return np.stack([v for v, _ in folder.meshes]).astype(np.float32)
+
+
+def manifest_descriptors(rows: list[dict]) -> dict[str, np.ndarray]:
+    """{descriptor: (N,) float array} of the Sand Atlas descriptors a manifest holds (empty for
+    folders written before they were measured); an empty cell reads as NaN."""
+    from sandgen.geometry.stats import DESCRIPTOR_KEYS
+
+    if not rows:
+        return {}
+    keys = [k for k in DESCRIPTOR_KEYS if all(k in r for r in rows)]
+    return {k: np.array([float(r[k]) if r[k] != "" else np.nan for r in rows]) for k in keys}

@@ -4,6 +4,12 @@ Shape follows Orosz et al. (2021) as used by Vlassis et al. (2023): with the are
 orientation tensor f_ij = sum_k A_k n_i n_j / sum_k A_k over the faces and its eigenvalues
 f1 >= f2 >= f3: C = f3/f1 (compactness), F = (f1-f2)/f1 (flatness), E = (f2-f3)/f1 (elongation);
 C + F + E = 1.
+
+The Sand Atlas descriptors (Vego et al., arXiv:2502.07235) describe the solid: the full axes of its
+inertia ellipsoid, scaled so that the ellipsoid's volume equals the grain's (axis_major >= axis_middle
+>= axis_minor, mm), flatness = minor / middle, elongation = middle / major, true sphericity
+pi^(1/3) (6 V)^(2/3) / A and convexity V / V(convex hull). Sphericity and convexity depend on the
+mesh resolution (a coarse polyhedron has less area and fewer concavities than the surface it samples).
 """
 
 from __future__ import annotations
@@ -14,7 +20,8 @@ import numpy as np
 
 from sandgen.geometry.sphere import min_sphere_diameter
 
-METRIC_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices")
+ATLAS_KEYS = ("axis_major", "axis_middle", "axis_minor", "flatness", "elongation", "sphericity", "convexity")
+METRIC_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices", *ATLAS_KEYS)
 _BATCH = 1024  # meshes measured together in batch_metrics
 
 
@@ -89,6 +96,91 @@ def surface_measures(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarra
     return c, f, e, vol, 0.5 * norm.sum(axis=-1)
 
 
+def volume_moments(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Volume, centroid and central second moment of the solid bounded by closed outward meshes.
+
+    Each face spans a tetrahedron with the origin; a tetrahedron of corners 0, p0, p1, p2 and signed
+    volume v has integral of x x^T equal to v / 20 (sum_k p_k p_k^T + s s^T), s = p0 + p1 + p2.
+
+    Parameters
+    ----------
+    vertices : (..., n, 3) float; faces : (m, 3) int.
+
+    Returns
+    -------
+    volume (...,), centroid (..., 3), central moment (..., 3, 3): integral of (x - c)(x - c)^T dV.
+    """
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    origin = v.mean(axis=-2, keepdims=True)  # moments about a point inside: no cancellation far from 0
+    p = [v[..., f[:, k], :] - origin for k in range(3)]
+    tet = np.einsum("...i,...i->...", p[0], np.cross(p[1], p[2])) / 6.0  # (..., m)
+    s = p[0] + p[1] + p[2]
+    vol = tet.sum(axis=-1)
+    centroid = np.einsum("...m,...mi->...i", tet, s) / 4.0 / vol[..., None]
+    second = sum(np.einsum("...m,...mi,...mj->...ij", tet, q, q) for q in (*p, s)) / 20.0
+    central = second - vol[..., None, None] * centroid[..., :, None] * centroid[..., None, :]
+    return vol, centroid + origin[..., 0, :], central
+
+
+def inertia_axes(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Full axes of the volume-enforced inertia ellipsoid of closed outward meshes, longest first.
+
+    A solid ellipsoid of semi-axes a_i has central moment V a_i^2 / 5 along its axes; the axes are
+    taken from the moment's eigenvalues that way, then scaled so that (pi / 6) prod(axes) = V.
+
+    Parameters
+    ----------
+    vertices : (..., n, 3) float, mm; faces : (m, 3) int.
+
+    Returns
+    -------
+    (..., 3) full axis lengths (mm): major, middle, minor.
+    """
+    vol, _, moment = volume_moments(vertices, faces)
+    ev = np.clip(np.linalg.eigvalsh(moment)[..., ::-1], 0.0, None)
+    axes = 2.0 * np.sqrt(5.0 * ev / vol[..., None])
+    prod = np.prod(axes, axis=-1)
+    scale = np.cbrt(np.divide(6.0 * vol / np.pi, prod, out=np.zeros_like(prod), where=prod > 0))
+    return axes * scale[..., None]
+
+
+def hull_volume(vertices: np.ndarray) -> float:
+    """Volume of the convex hull of (n, 3) points (0 for flat or degenerate sets)."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        return float(ConvexHull(np.asarray(vertices, dtype=np.float64)).volume)
+    except (QhullError, ValueError):
+        return 0.0
+
+
+def atlas_descriptors(vertices: np.ndarray, faces: np.ndarray) -> dict:
+    """The Sand Atlas descriptors of one closed mesh (see the module docstring): ATLAS_KEYS -> float."""
+    v = np.asarray(vertices, dtype=np.float64)
+    return _atlas_rows(v[None], np.asarray(faces, dtype=np.int64), volume(v, faces)[None], None)[0]
+
+
+def _atlas_rows(verts: np.ndarray, faces: np.ndarray, vol: np.ndarray, area: np.ndarray | None) -> list[dict]:
+    """Atlas descriptor dicts of a (B, n, 3) batch sharing ``faces``, given their volumes (and areas)."""
+    axes = inertia_axes(verts, faces)
+    if area is None:
+        area = face_normals_areas(verts, faces)[1].sum(axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sphericity = np.pi ** (1.0 / 3.0) * np.cbrt(6.0 * np.abs(vol)) ** 2 / area
+        flatness = axes[:, 2] / axes[:, 1]
+        elongation = axes[:, 1] / axes[:, 0]
+    rows = []
+    for j in range(len(verts)):
+        hull = hull_volume(verts[j])
+        rows.append({
+            "axis_major": float(axes[j, 0]), "axis_middle": float(axes[j, 1]), "axis_minor": float(axes[j, 2]),
+            "flatness": float(flatness[j]), "elongation": float(elongation[j]), "sphericity": float(sphericity[j]),
+            "convexity": float(vol[j] / hull) if hull > 0 else float("nan"),
+        })
+    return rows
+
+
 def cfe_from_tensor(tensor: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """C, F, E from (..., 3, 3) orientation tensors; each result has the batch shape (...)."""
     ev = np.linalg.eigvalsh(tensor)[..., ::-1]  # f1 >= f2 >= f3
@@ -152,7 +244,7 @@ def grain_metrics(vertices: np.ndarray, faces: np.ndarray, watertight: bool | No
     Returns
     -------
     dict with D (mm, minimum-sphere diameter of the vertices), C, F, E, volume (mm^3),
-    area (mm^2), watertight (bool), n_vertices (int).
+    area (mm^2), watertight (bool), n_vertices (int) and the Sand Atlas descriptors (ATLAS_KEYS).
     """
     v, f = _checked(vertices, faces)
     tight = is_watertight(f, len(v)) if watertight is None else watertight
@@ -177,6 +269,7 @@ def _checked(vertices, faces) -> tuple[np.ndarray, np.ndarray]:
 def _rows(verts: np.ndarray, faces: np.ndarray, watertight: bool) -> list[dict]:
     """Metric dicts of a (B, n, 3) batch sharing ``faces``."""
     c, fl, e, vol, area = surface_measures(verts, faces)
+    atlas = _atlas_rows(verts, faces, vol, area)
     return [
         {
             "D": min_sphere_diameter(verts[j]),
@@ -187,6 +280,7 @@ def _rows(verts: np.ndarray, faces: np.ndarray, watertight: bool) -> list[dict]:
             "area": float(area[j]),
             "watertight": bool(watertight),
             "n_vertices": int(verts.shape[1]),
+            **atlas[j],
         }
         for j in range(len(verts))
     ]

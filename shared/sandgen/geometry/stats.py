@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 SIZE_KEYS = ("D10", "D30", "D60", "Cu", "Cc", "mean", "median", "std", "min", "max")
+#: the Sand Atlas descriptors the tables report (sandgen.geometry.metrics.ATLAS_KEYS without the axes)
+DESCRIPTOR_KEYS = ("flatness", "elongation", "sphericity", "convexity")
 SHAPE_KEYS = ("C_mean", "F_mean", "E_mean", "C_median", "F_median", "E_median", "C_std", "F_std", "E_std")
 
 
@@ -65,6 +67,69 @@ def shape_stats(C, F, E) -> dict:
     return {k: out[k] for k in SHAPE_KEYS}
 
 
-def summary(D, C, F, E, d_range: tuple[float, float] | None = None) -> dict:
-    """{"count": N, "size": size_stats(D, d_range), "shape": shape_stats(C, F, E)}."""
-    return {"count": int(np.size(D)), "size": size_stats(D, d_range), "shape": shape_stats(C, F, E)}
+def descriptor_stats(values: dict) -> dict:
+    """Median, mean and population std of each Sand Atlas descriptor present in ``values``.
+
+    Parameters
+    ----------
+    values : {descriptor: (N,) values} for some of DESCRIPTOR_KEYS; NaN values (degenerate meshes)
+    are left out and counted.
+
+    Returns
+    -------
+    dict with <name>_median, <name>_mean, <name>_std per descriptor, in DESCRIPTOR_KEYS order, and
+    ``undefined`` (values left out, all descriptors together).
+    """
+    out, undefined = {}, 0
+    for k in DESCRIPTOR_KEYS:
+        if k not in values:
+            continue
+        a = np.asarray(values[k], dtype=np.float64).ravel()
+        undefined += int(np.count_nonzero(np.isnan(a)))
+        a = _finite(a[~np.isnan(a)], k)
+        out |= {f"{k}_median": float(np.median(a)), f"{k}_mean": float(a.mean()), f"{k}_std": float(a.std())}
+    return out | {"undefined": undefined}
+
+
+def ks_critical(n: int, m: int, alpha: float = 0.001) -> float:
+    """Two-sample KS critical distance at level alpha (asymptotic): c(alpha) sqrt((n + m) / (n m))."""
+    return float(np.sqrt(-0.5 * np.log(alpha / 2.0)) * np.sqrt((n + m) / (n * m)))
+
+
+def compare_descriptors(generated: dict, reference: dict) -> dict:
+    """The descriptor table of two sets side by side: statistics, median gaps and KS distances.
+
+    Parameters
+    ----------
+    generated, reference : {descriptor: (N,) values}; the descriptors of DESCRIPTOR_KEYS present in
+    both are compared.
+
+    Returns
+    -------
+    {"generated": descriptor_stats, "reference": descriptor_stats, "median_diff": {name: gen - ref},
+    "ks": {name: {"statistic", "pvalue", "critical_0.1%"}}}.
+    """
+    from scipy.stats import ks_2samp
+
+    keys = [k for k in DESCRIPTOR_KEYS if k in generated and k in reference]
+    if not keys:
+        raise ValueError("the two sets share no Sand Atlas descriptor")
+    gen = descriptor_stats({k: generated[k] for k in keys})
+    ref = descriptor_stats({k: reference[k] for k in keys})
+    ks = {}
+    for k in keys:
+        g, r = (np.asarray(x[k], dtype=np.float64) for x in (generated, reference))
+        g, r = g[~np.isnan(g)], r[~np.isnan(r)]
+        res = ks_2samp(g, r)
+        ks[k] = {"statistic": float(res.statistic), "pvalue": float(res.pvalue), "critical_0.1%": ks_critical(len(g), len(r))}
+    return {"generated": gen, "reference": ref,
+            "median_diff": {k: gen[f"{k}_median"] - ref[f"{k}_median"] for k in keys}, "ks": ks}
+
+
+def summary(D, C, F, E, d_range: tuple[float, float] | None = None, descriptors: dict | None = None) -> dict:
+    """{"count": N, "size": size_stats(D, d_range), "shape": shape_stats(C, F, E)}, and
+    "descriptors": descriptor_stats(descriptors) when descriptor values are given."""
+    out = {"count": int(np.size(D)), "size": size_stats(D, d_range), "shape": shape_stats(C, F, E)}
+    if descriptors:
+        out["descriptors"] = descriptor_stats(descriptors)
+    return out
