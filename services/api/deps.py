@@ -47,6 +47,8 @@ def grain_filter(
     e_min: Annotated[float | None, Query(ge=0, le=1)] = None,
     e_max: Annotated[float | None, Query(ge=0, le=1)] = None,
     cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP)] = None,
+    convexity_min: Annotated[float | None, Query(ge=0, le=1, description="Smallest convexity V / V(hull) (inclusive); grains without it are left out.")] = None,
+    convexity_max: Annotated[float | None, Query(ge=0, le=1, description="Largest convexity (inclusive).")] = None,
     model: Annotated[str | None, Query(max_length=128, description="Model version.")] = None,
     job: Annotated[str | None, Query(max_length=36, description="Generation job id.")] = None,
 ) -> GrainFilter:
@@ -60,11 +62,12 @@ def grain_filter(
             bounds = parse_cfe(cfe)
         except FilterError as exc:
             raise unprocessable(exc.field, str(exc)) from None
-    flt = GrainFilter(d_min=d_min, d_max=d_max, model=model, job=job, **bounds)
+    flt = GrainFilter(d_min=d_min, d_max=d_max, convexity_min=convexity_min, convexity_max=convexity_max,
+                      model=model, job=job, **bounds)
     try:
         return flt.validate()
     except FilterError as exc:
-        raise unprocessable("cfe" if cfe is not None and exc.field[0] != "d" else exc.field, str(exc)) from None
+        raise unprocessable("cfe" if cfe is not None and exc.field[:2] in ("c_", "f_", "e_") else exc.field, str(exc)) from None
 
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]

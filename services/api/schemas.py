@@ -79,6 +79,10 @@ class GrainOut(BaseModel):
     area: float = Field(description="mm^2")
     watertight: bool
     n_vertices: int
+    flatness: float | None = Field(description="Sand Atlas flatness: minor / middle axis of the inertia ellipsoid (null: not measured).")
+    elongation: float | None = Field(description="Sand Atlas elongation: middle / major axis of the inertia ellipsoid.")
+    sphericity: float | None = Field(description="True sphericity pi^(1/3) (6 V)^(2/3) / A (depends on mesh resolution).")
+    convexity: float | None = Field(description="Convexity V / V(convex hull) (depends on mesh resolution).")
     created_at: datetime
     mesh_url: str
 
@@ -119,12 +123,32 @@ class ShapeStats(BaseModel):
     E_std: float
 
 
+class DescriptorStats(BaseModel):
+    """Median, mean and std of the Sand Atlas descriptors over the grains that have them measured."""
+
+    flatness_median: float
+    flatness_mean: float
+    flatness_std: float
+    elongation_median: float
+    elongation_mean: float
+    elongation_std: float
+    sphericity_median: float
+    sphericity_mean: float
+    sphericity_std: float
+    convexity_median: float
+    convexity_mean: float
+    convexity_std: float
+    undefined: int = Field(description="Descriptor values left out as undefined (degenerate meshes).")
+
+
 class StatsOut(BaseModel):
-    """The paper's size and shape table for the filtered grains (size and shape null when count is 0)."""
+    """The paper's size and shape table and the Sand Atlas descriptor table for the filtered grains
+    (size and shape null when count is 0; descriptors null when no matching grain has them measured)."""
 
     count: int
     size: SizeStats | None
     shape: ShapeStats | None
+    descriptors: DescriptorStats | None = None
 
 
 class Health(BaseModel):

@@ -13,13 +13,13 @@ from sandgen.geometry.stats import summary
 @pytest.fixture
 def seeded(catalog_settings, catalog_grains):
     job_id = seed_catalog(catalog_settings, catalog_grains, batch_size=64)
-    m = np.array([[g.metrics[k] for k in "DCFE"] for g in catalog_grains])
+    m = np.array([[g.metrics[k] for k in ("D", "C", "F", "E", "convexity")] for g in catalog_grains])
     return catalog_settings, job_id, m
 
 
 def _expected(m, flt: GrainFilter) -> np.ndarray:
     keep = np.ones(len(m), bool)
-    for col, axis in enumerate("dcfe"):
+    for col, axis in enumerate(("d", "c", "f", "e", "convexity")):
         lo, hi = getattr(flt, f"{axis}_min"), getattr(flt, f"{axis}_max")
         if lo is not None:
             keep &= m[:, col] >= lo
@@ -34,6 +34,8 @@ FILTERS = [
     GrainFilter(d_min=0.1, d_max=0.35, c_min=0.4, c_max=0.7, f_max=0.4, e_min=0.05),
     GrainFilter(**parse_cfe("0.45:,,:0.2")),
     GrainFilter(d_min=10.0),
+    GrainFilter(convexity_min=0.978, convexity_max=0.985),
+    GrainFilter(d_max=0.3, c_min=0.4, convexity_max=0.982),
 ]
 
 
@@ -87,7 +89,22 @@ def test_stats_equal_the_geometry_summary(seeded):
     for part in ("size", "shape"):
         for key, value in want[part].items():
             assert got[part][key] == pytest.approx(value, rel=1e-12), key
-    assert empty == {"count": 0, "size": None, "shape": None}
+    assert empty == {"count": 0, "size": None, "shape": None, "descriptors": None}
+
+
+def test_stats_carry_the_descriptor_table(seeded, catalog_grains):
+    from sandgen.geometry.stats import DESCRIPTOR_KEYS, descriptor_stats
+
+    settings, _, m = seeded
+    flt = GrainFilter(convexity_min=0.982)
+    keep = m[:, 4] >= 0.982
+    assert 0 < keep.sum() < len(m)
+    with session_scope(settings) as s:
+        got = queries.filtered_stats(s, flt)
+    want = descriptor_stats({k: [g.metrics[k] for g, kept in zip(catalog_grains, keep) if kept] for k in DESCRIPTOR_KEYS})
+    assert got["count"] == int(keep.sum())
+    assert got["descriptors"] == pytest.approx(want, rel=1e-12)
+    assert got["descriptors"]["convexity_median"] >= 0.982
 
 
 def test_parse_cfe():
@@ -106,6 +123,8 @@ def test_parse_cfe():
     ({"c_max": 1.2}, "c_max"),
     ({"f_min": 0.6, "f_max": 0.5}, "f_min"),
     ({"e_min": float("nan")}, "e_min"),
+    ({"convexity_min": 0.9, "convexity_max": 0.8}, "convexity_min"),
+    ({"convexity_max": 1.5}, "convexity_max"),
 ])
 def test_invalid_filters_name_their_bound(kwargs, field):
     with pytest.raises(FilterError) as err:

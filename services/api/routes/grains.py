@@ -21,7 +21,8 @@ from services.worker.job_maker import create_model_generation_job
 router = APIRouter(tags=["grains"])
 
 CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D_mm", "C", "F", "E",
-               "volume", "area", "watertight", "n_vertices", "created_at")
+               "volume", "area", "watertight", "n_vertices", "flatness", "elongation", "sphericity", "convexity",
+               "created_at")
 
 
 def mesh_url_template(request: Request) -> str:
@@ -35,6 +36,7 @@ def grain_out(row, mesh_url: str) -> GrainOut:
         id=row.id, model_version=row.model_version, job_id=row.job_id, batch_index=row.batch_index,
         sample_index=row.sample_index, seed=row.seed, D_mm=row.d, C=row.c, F=row.f, E=row.e,
         volume=row.volume, area=row.area, watertight=row.watertight, n_vertices=row.n_vertices,
+        flatness=row.flatness, elongation=row.elongation, sphericity=row.sphericity, convexity=row.convexity,
         created_at=row.created_at, mesh_url=mesh_url.format(id=row.id),
     )
 
@@ -71,7 +73,7 @@ def list_grains(
     order: Annotated[Literal["asc", "desc"], Query(description="Sort by D.")] = "asc",
     format: Annotated[Literal["json", "csv"], Query(description="Response format.")] = "json",
 ):
-    """Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+    """Grains matching a D range, a C/F/E region and a convexity range, sorted by D, cursor-paginated.
 
     CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
     """
@@ -124,5 +126,6 @@ def grain_mesh(grain_id: str, session: SessionDep,
 
 @router.get("/stats", response_model=StatsOut, operation_id="get_stats", tags=["stats"])
 def stats(session: SessionDep, flt: FilterDep) -> StatsOut:
-    """The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered grains."""
+    """The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) and the Sand Atlas
+    descriptor table (flatness, elongation, sphericity, convexity) of the filtered grains."""
     return StatsOut(**queries.filtered_stats(session, flt))

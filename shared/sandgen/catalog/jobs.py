@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from datetime import timedelta
 from pathlib import Path
@@ -12,6 +13,7 @@ from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
 from sandgen.catalog.storage import encode_mesh
+from sandgen.geometry.stats import DESCRIPTOR_KEYS
 
 
 @dataclass(frozen=True)
@@ -21,7 +23,16 @@ class GrainRecord:
     sample_index: int
     vertices: object  # (n, 3) float
     faces: object  # (m, 3) int
-    metrics: dict  # grain_metrics keys: D C F E volume area watertight n_vertices
+    metrics: dict  # grain_metrics keys: D C F E volume area watertight n_vertices and the Sand Atlas descriptors
+
+
+def descriptor_columns(metrics: dict) -> dict:
+    """The catalog's Sand Atlas descriptor columns of a metrics dict (None where absent or undefined)."""
+    out = {}
+    for k in DESCRIPTOR_KEYS:
+        v = metrics.get(k)
+        out[k] = float(v) if v is not None and math.isfinite(v) else None
+    return out
 
 
 def batch_sizes(n: int, batch_size: int) -> list[int]:
@@ -120,7 +131,7 @@ def complete_batch(session: Session, job_id: str, batch_index: int, grains: list
               d=float(g.metrics["D"]), c=float(g.metrics["C"]), f=float(g.metrics["F"]), e=float(g.metrics["E"]),
               volume=float(g.metrics["volume"]), area=float(g.metrics["area"]),
               watertight=bool(g.metrics["watertight"]), n_vertices=int(g.metrics["n_vertices"]),
-              mesh=encode_mesh(g.vertices, g.faces))
+              **descriptor_columns(g.metrics), mesh=encode_mesh(g.vertices, g.faces))
         for g in grains
     )
     batch.status, batch.finished_at, batch.error = "done", utcnow(), None

@@ -103,6 +103,12 @@ class Grain(Base):
     area: Mapped[float] = mapped_column(Float)
     watertight: Mapped[bool] = mapped_column(Boolean)
     n_vertices: Mapped[int] = mapped_column(Integer)
+    # Sand Atlas descriptors (sandgen.geometry.metrics); null for grains catalogued before they were
+    # measured and where a degenerate mesh leaves them undefined.
+    flatness: Mapped[float | None] = mapped_column(Float, nullable=True)
+    elongation: Mapped[float | None] = mapped_column(Float, nullable=True)
+    sphericity: Mapped[float | None] = mapped_column(Float, nullable=True)
+    convexity: Mapped[float | None] = mapped_column(Float, nullable=True)
     mesh: Mapped[bytes] = mapped_column(LargeBinary, deferred=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
 
@@ -113,6 +119,7 @@ class Grain(Base):
         Index("ix_grains_d", "d", "id", postgresql_include=["c", "f", "e"]),
         Index("ix_grains_model_d", "model_version", "d", "id"),
         Index("ix_grains_c", "c"),
+        Index("ix_grains_convexity", "convexity"),
     )
 
 

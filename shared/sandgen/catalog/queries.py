@@ -1,4 +1,4 @@
-"""Read queries of the grain catalog: filters (D range, C/F/E region), keyset pages, statistics."""
+"""Read queries of the grain catalog: filters (D range, C/F/E region, convexity), keyset pages, statistics."""
 
 from __future__ import annotations
 
@@ -11,10 +11,15 @@ from sqlalchemy import Select, and_, func, or_, select
 from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import Grain
+from sandgen.geometry.stats import DESCRIPTOR_KEYS
 
 #: Columns of a grain listing (everything but the mesh), in CSV order.
 LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed",
-                   "d", "c", "f", "e", "volume", "area", "watertight", "n_vertices", "created_at")
+                   "d", "c", "f", "e", "volume", "area", "watertight", "n_vertices",
+                   "flatness", "elongation", "sphericity", "convexity", "created_at")
+#: bounded axes of the filter: field prefix -> (catalog column, lower limit, upper limit)
+_AXES = {"d": ("d", 0.0, None), "c": ("c", 0.0, 1.0), "f": ("f", 0.0, 1.0), "e": ("e", 0.0, 1.0),
+         "convexity": ("convexity", 0.0, 1.0)}
 MAX_PAGE = 1000
 
 
@@ -28,9 +33,11 @@ class FilterError(ValueError):
 
 @dataclass(frozen=True)
 class GrainFilter:
-    """Which grains: D in [d_min, d_max] mm, C/F/E in their ranges, of one model version and/or job.
+    """Which grains: D in [d_min, d_max] mm, C/F/E and convexity in their ranges, of one model
+    version and/or job.
 
-    Every bound is inclusive and optional (None = open).
+    Every bound is inclusive and optional (None = open). A convexity bound leaves out grains whose
+    convexity is not measured (catalogued before it was).
     """
 
     d_min: float | None = None
@@ -41,21 +48,23 @@ class GrainFilter:
     f_max: float | None = None
     e_min: float | None = None
     e_max: float | None = None
+    convexity_min: float | None = None
+    convexity_max: float | None = None
     model: str | None = None
     job: str | None = None
 
     def validate(self) -> "GrainFilter":
-        """Raise FilterError for lo > hi, a negative D, or C/F/E outside [0, 1]; return self."""
-        for axis in ("d", "c", "f", "e"):
+        """Raise FilterError for lo > hi, a negative D, or C/F/E/convexity outside [0, 1]; return self."""
+        for axis, (_, low, high) in _AXES.items():
             lo, hi = getattr(self, f"{axis}_min"), getattr(self, f"{axis}_max")
             for name, v in ((f"{axis}_min", lo), (f"{axis}_max", hi)):
                 if v is None:
                     continue
                 if not np.isfinite(v):
                     raise FilterError(f"{name} must be a finite number", name)
-                if axis == "d" and v < 0:
+                if high is None and v < low:
                     raise FilterError(f"{name} must be >= 0 (mm), got {v}", name)
-                if axis != "d" and not 0.0 <= v <= 1.0:
+                if high is not None and not low <= v <= high:
                     raise FilterError(f"{name} must lie in [0, 1], got {v}", name)
             if lo is not None and hi is not None and lo > hi:
                 raise FilterError(f"{axis}_min ({lo}) is greater than {axis}_max ({hi})", f"{axis}_min")
@@ -98,13 +107,8 @@ def parse_cfe(text: str) -> dict[str, float | None]:
 
 def where(stmt: Select, flt: GrainFilter) -> Select:
     """Add the filter's clauses to a select over Grain."""
-    bounds = [
-        (Grain.d, flt.d_min, flt.d_max),
-        (Grain.c, flt.c_min, flt.c_max),
-        (Grain.f, flt.f_min, flt.f_max),
-        (Grain.e, flt.e_min, flt.e_max),
-    ]
-    for col, lo, hi in bounds:
+    for axis, (column, _, _) in _AXES.items():
+        col, lo, hi = getattr(Grain, column), getattr(flt, f"{axis}_min"), getattr(flt, f"{axis}_max")
         if lo is not None:
             stmt = stmt.where(col >= lo)
         if hi is not None:
@@ -185,26 +189,35 @@ def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
         cursor.close()
 
 
+_MEASURED = ("D", "C", "F", "E", *DESCRIPTOR_KEYS)
+
+
 def measures(session: Session, flt: GrainFilter) -> dict[str, np.ndarray]:
-    """D, C, F, E of every grain matching the filter, as (N,) float64 arrays (D in mm)."""
-    rows = _driver_rows(session, where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt))
-    a = np.array(rows, dtype=np.float64).reshape(-1, 4)
-    return {"D": a[:, 0], "C": a[:, 1], "F": a[:, 2], "E": a[:, 3]}
+    """D, C, F, E and the Sand Atlas descriptors of every grain matching the filter, as (N,) float64
+    arrays (D in mm; NaN where a descriptor is not measured)."""
+    cols = [Grain.d, Grain.c, Grain.f, Grain.e, *(getattr(Grain, k) for k in DESCRIPTOR_KEYS)]
+    rows = _driver_rows(session, where(select(*cols), flt))
+    a = np.array(rows, dtype=np.float64).reshape(-1, len(cols))  # None -> NaN
+    return {k: a[:, i] for i, k in enumerate(_MEASURED)}
 
 
 def filtered_stats(session: Session, flt: GrainFilter) -> dict:
-    """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary).
+    """The paper's size and shape table and the descriptor table of the filtered grains
+    (sandgen.geometry.stats.summary; descriptors over the grains that have them).
 
     Returns
     -------
-    {"count": N, "size": {...} or None, "shape": {...} or None} (None when no grain matches).
+    {"count": N, "size": {...} or None, "shape": {...} or None, "descriptors": {...} or None}
+    (None when no grain matches; descriptors None when no matching grain has them).
     """
     from sandgen.geometry.stats import summary
 
     m = measures(session, flt)
     if len(m["D"]) == 0:
-        return {"count": 0, "size": None, "shape": None}
-    return summary(m["D"], m["C"], m["F"], m["E"])
+        return {"count": 0, "size": None, "shape": None, "descriptors": None}
+    measured = ~np.isnan(m["convexity"])
+    out = summary(m["D"], m["C"], m["F"], m["E"], descriptors={k: m[k][measured] for k in DESCRIPTOR_KEYS} if measured.any() else None)
+    return {"descriptors": None, **out}
 
 
 def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain | None:
