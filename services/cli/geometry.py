@@ -17,6 +17,20 @@ def _shape_line(s: dict) -> str:
     return "  ".join(f"{k} {v:.3f}" for k, v in s.items())
 
 
+def _descriptor_line(s: dict) -> str:
+    from sandgen.geometry.stats import DESCRIPTOR_KEYS
+
+    return "  ".join(f"{k} {s[f'{k}_median']:.3f}" for k in DESCRIPTOR_KEYS if f"{k}_median" in s) + " (medians)"
+
+
+def _tables(result: dict) -> str:
+    """The size, shape and (when measured) Sand Atlas descriptor lines of a summary."""
+    text = f"size   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}"
+    if "descriptors" in result:
+        text += f"\natlas  {_descriptor_line(result['descriptors'])}"
+    return text
+
+
 def synth(
     n: int = typer.Option(1542, "--n", min=1, help="Number of grains."),
     seed: int = typer.Option(0, "--seed", min=0, help="Random seed (same seed, same grains)."),
@@ -24,7 +38,7 @@ def synth(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Write N synthetic F50-like grains (600 vertices each, PLY in mm) and their manifest."""
-    from sandgen.data.folder import write_grain_folder
+    from sandgen.data.folder import manifest_descriptors, write_grain_folder
     from sandgen.data.synth import params_meta, synth_grains
     from sandgen.geometry.metrics import batch_metrics
     from sandgen.geometry.stats import summary
@@ -38,8 +52,8 @@ def synth(
         write_grain_folder(out, names, meshes, meta, metrics=metrics, progress=progress_enabled())
     except OSError as exc:
         fail(f"cannot write {out}: {exc}")
-    result = {"out": str(out), **summary(*([m[k] for m in metrics] for k in "DCFE"))}
-    emit(result, as_json, f"wrote {n} grains to {out}\nsize   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}")
+    result = {"out": str(out), **summary(*([m[k] for m in metrics] for k in "DCFE"), descriptors=manifest_descriptors(metrics))}
+    emit(result, as_json, f"wrote {n} grains to {out}\n{_tables(result)}")
 
 
 def stats(
@@ -49,7 +63,7 @@ def stats(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Gradation and shape statistics of a grain folder (from its manifest)."""
-    from sandgen.data.folder import read_manifest
+    from sandgen.data.folder import manifest_descriptors, read_manifest
     from sandgen.geometry.stats import summary
 
     if (d_min is None) != (d_max is None):
@@ -62,10 +76,10 @@ def stats(
         fail(f"{directory} holds no grains")
     d_range = (d_min, d_max) if d_min is not None else None
     try:
-        result = summary(*([r[k] for r in rows] for k in "DCFE"), d_range=d_range)
+        result = summary(*([r[k] for r in rows] for k in "DCFE"), d_range=d_range, descriptors=manifest_descriptors(rows))
     except (KeyError, TypeError, ValueError) as exc:
         fail(f"{directory}/manifest.csv is not a valid manifest ({type(exc).__name__}: {exc})")
-    text = f"{result['count']} grains\nsize   {_size_line(result['size'])}\nshape  {_shape_line(result['shape'])}"
+    text = f"{result['count']} grains\n{_tables(result)}"
     if d_range:
         text += f"\noutside [{d_min}, {d_max}] mm: {result['size']['out_of_range']} ({result['size']['out_of_range_pct']:.2f} %)"
     emit(result, as_json, text)
@@ -78,7 +92,9 @@ def import_meshes(
     voxel_size: float | None = typer.Option(None, "--voxel-size", help="Voxel edge in mm (with --unit voxel)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Resample real grain meshes to the 600-vertex template form (metrics before and after)."""
+    """Resample real grain meshes to the 600-vertex template form at their own D (metrics before and after).
+
+    A Sand Atlas mesh download (a zip of STL files in µm, one grain per file) imports with --unit um."""
     from sandgen.data.importer import import_folder
 
     try:
@@ -88,6 +104,7 @@ def import_meshes(
     result = {"out": str(out), **report.summary()}
     lines = [f"imported {len(report.imported)}, skipped {len(report.errors)}, ignored {report.ignored} non-mesh files"]
     lines += [f"  skipped {e['file']}: {e['reason']}" for e in report.errors]
+    lines += [f"  {n['file']}: {n['note']}" for n in report.notes]
     if report.imported:
         lines.append(f"wrote {out}")
     emit(result, as_json, "\n".join(lines))
@@ -99,7 +116,7 @@ def metrics(
     meshes: list[Path] = typer.Argument(..., help="Mesh files (STL/OBJ/PLY, mm)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """D, C, F, E, volume, area, watertightness and vertex count of mesh files."""
+    """D, C, F, E, volume, area, watertightness, vertex count and the Sand Atlas descriptors of mesh files."""
     from sandgen.geometry.io import MeshReadError, read_mesh
     from sandgen.geometry.metrics import grain_metrics
 
@@ -111,7 +128,9 @@ def metrics(
             errors.append({"file": str(path), "reason": str(exc)})
     lines = [
         f"{r['file']}: D {r['D']:.4g} mm  C {r['C']:.3f}  F {r['F']:.3f}  E {r['E']:.3f}  volume {r['volume']:.4g} mm3  "
-        f"area {r['area']:.4g} mm2  watertight {r['watertight']}  vertices {r['n_vertices']}"
+        f"area {r['area']:.4g} mm2  watertight {r['watertight']}  vertices {r['n_vertices']}\n"
+        f"  axes {r['axis_major']:.4g}/{r['axis_middle']:.4g}/{r['axis_minor']:.4g} mm  flatness {r['flatness']:.3f}  "
+        f"elongation {r['elongation']:.3f}  sphericity {r['sphericity']:.3f}  convexity {r['convexity']:.3f}"
         for r in rows
     ] + [f"{e['file']}: error: {e['reason']}" for e in errors]
     emit({"grains": rows, "errors": errors}, as_json, "\n".join(lines))

@@ -6,7 +6,7 @@ import trimesh
 from typer.testing import CliRunner
 
 from services.cli.main import app
-from sandgen.data.folder import read_grain_folder
+from sandgen.data.folder import manifest_descriptors, read_grain_folder
 from sandgen.geometry.stats import summary
 
 runner = CliRunner()
@@ -24,8 +24,9 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     folder = read_grain_folder(out)
     assert folder.meta["count"] == 30 and folder.meta["seed"] == 2
     arrays = {k: [r[k] for r in folder.manifest] for k in "DCFE"}
-    assert stats == summary(arrays["D"], arrays["C"], arrays["F"], arrays["E"])
-    assert made["size"] == stats["size"] and made["shape"] == stats["shape"]
+    assert stats == summary(arrays["D"], arrays["C"], arrays["F"], arrays["E"], descriptors=manifest_descriptors(folder.manifest))
+    assert made["size"] == stats["size"] and made["shape"] == stats["shape"] and made["descriptors"] == stats["descriptors"]
+    assert set(stats["descriptors"]) >= {"flatness_median", "elongation_median", "sphericity_median", "convexity_median"}
     ranged = _json(runner.invoke(app, ["stats", str(out), "--json", "--d-min", "0.1", "--d-max", "0.3"]))
     d = np.array(arrays["D"])
     assert ranged["size"]["out_of_range"] == int(np.sum((d < 0.1) | (d > 0.3)))

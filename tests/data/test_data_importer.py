@@ -127,8 +127,8 @@ def test_outermost_hits_match_trimesh_ray_casting(make):
 
 def test_a_fine_copy_of_a_rough_grain_comes_back_close(tmp_path):
     # A synthetic grain subdivided to 19k faces and imported: the 600 rays from its volume centroid
-    # sample it at other directions than its own vertices, so extremities between rays are lost
-    # (D and volume a few % low at most), the shape stays close.
+    # sample it at other directions than its own vertices, so extremities between rays are lost;
+    # the form is scaled back to the original's D, the volume and shape stay close.
     from sandgen.data.importer import import_mesh
     from sandgen.data.synth import synth_grains
 
@@ -136,12 +136,13 @@ def test_a_fine_copy_of_a_rough_grain_comes_back_close(tmp_path):
     for v in verts:
         fine = trimesh.Trimesh(v, faces, process=False).subdivide().subdivide()
         fine.export(tmp_path / "fine.ply")
-        out, before, closed = import_mesh(tmp_path / "fine.ply", 1.0)
-        truth, got = grain_metrics(v, faces), grain_metrics(out, faces)
-        assert not closed and before["n_vertices"] == len(fine.vertices)
-        assert before["volume"] == pytest.approx(truth["volume"], rel=1e-9)  # subdivision is exact
-        assert -0.05 < got["D"] / truth["D"] - 1 <= 1e-9
-        assert got["volume"] == pytest.approx(truth["volume"], rel=0.05)
+        got_mesh = import_mesh(tmp_path / "fine.ply", 1.0)
+        truth, got = grain_metrics(v, faces), grain_metrics(got_mesh.vertices, faces)
+        assert not got_mesh.holes_closed and got_mesh.parts == 1 and got_mesh.before["n_vertices"] == len(fine.vertices)
+        assert got_mesh.before["volume"] == pytest.approx(truth["volume"], rel=1e-9)  # subdivision is exact
+        assert got["D"] == pytest.approx(truth["D"], rel=1e-6) and 1.0 <= got_mesh.scale < 1.05
+        # Restoring D enlarges the whole form by the factor the rays lost at the extremes.
+        assert got["volume"] == pytest.approx(truth["volume"], rel=0.1)
         assert got["C"] == pytest.approx(truth["C"], abs=0.04)
 
 
@@ -170,7 +171,38 @@ def test_separate_bodies(tmp_path):
     twin = trimesh.creation.icosphere(subdivisions=3, radius=0.08).apply_translation([0.5, 0, 0])
     trimesh.util.concatenate([grain, speck]).export(tmp_path / "speck.stl")
     trimesh.util.concatenate([grain, twin]).export(tmp_path / "twins.stl")
-    _, before, _ = import_mesh(tmp_path / "speck.stl", 1.0)
-    assert before["n_vertices"] == len(grain.vertices) and before["volume"] == pytest.approx(grain.volume)
-    with pytest.raises(ValueError, match="2 separate bodies"):
-        import_mesh(tmp_path / "twins.stl", 1.0)
+    for name in ("speck.stl", "twins.stl"):  # the largest closed part is kept, whatever the others
+        got = import_mesh(tmp_path / name, 1.0)
+        assert got.parts == 2 and got.before["n_vertices"] == len(grain.vertices)
+        assert got.before["volume"] == pytest.approx(grain.volume)
+
+
+def test_a_sand_atlas_download_keeps_every_grains_size(tmp_path):
+    # The Sand Atlas layout: a zip of binary STL files in µm, one grain per file; here synthetic
+    # grains refined past the template (4,800 faces), one file of two parts and one empty file.
+    import zipfile
+
+    from sandgen.data.synth import synth_grains
+
+    verts, faces = synth_grains(6, seed=11)
+    archive = tmp_path / "ottawa-meshes.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        for i, v in enumerate(verts):
+            fine = trimesh.Trimesh(v * 1e3, faces, process=False).subdivide()
+            if i == 2:  # a second, smaller part beside the grain
+                extra = trimesh.creation.icosphere(subdivisions=2, radius=40.0).apply_translation([1e3 * v[:, 0].max() + 100, 0, 0])
+                fine = trimesh.util.concatenate([fine, extra])
+            z.writestr(f"ottawa-0000009/stl/particle_{i:05d}.stl", fine.export(file_type="stl"))
+        z.writestr("ottawa-0000009/stl/particle_99999.stl", b"")
+    report = import_folder(archive, tmp_path / "atlas", unit="um")
+    folder = read_grain_folder(tmp_path / "atlas")
+    assert report.imported == [f"particle_{i:05d}" for i in range(6)]
+    assert report.errors == [{"file": f"{archive}:ottawa-0000009/stl/particle_99999.stl", "reason": "empty file"}]
+    assert report.notes == [{"file": f"{archive}:ottawa-0000009/stl/particle_00002.stl", "note": "kept the largest closed of 2 parts"}]
+    for v, row in zip(verts, folder.manifest):
+        truth = grain_metrics(v, faces)
+        assert row["D"] == pytest.approx(row["D_before"], rel=1e-6)
+        assert row["D"] == pytest.approx(truth["D"], rel=0.005)
+        assert row["parts"] == (2 if row["name"] == "particle_00002" else 1)
+        assert row["convexity"] == pytest.approx(row["convexity_before"], abs=0.03)
+        assert row["convexity_before"] == pytest.approx(truth["convexity"], abs=1e-3)

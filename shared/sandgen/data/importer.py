@@ -2,13 +2,18 @@
 
 Resampling is star-shaped: from the grain's volume centroid the template's 600 directions are cast
 as rays and the outermost hit of each becomes the vertex ``r_i * u_i``, so every imported grain
-shares the template's faces (one connectivity, one node2vec) like the synthetic ones. Concavities
-hidden behind an outer surface along a ray are filled; the manifest's *_before columns show what
-the resampling changed.
+shares the template's faces (one connectivity, one node2vec) like the synthetic ones. The 600 rays
+miss the extreme points between them, so the resampled form is then scaled about the centroid until
+its D equals the original mesh's (column ``resample_scale``), as synth sizes its grains. Concavities
+hidden behind an outer surface along a ray are filled and fine detail between rays is lost; the
+manifest's *_before columns show what the resampling still changes (convexity, C/F/E).
 
-Holes are closed first (column ``holes_closed``). Each file is checked on its own; a broken one
-(empty, unreadable, NaN, no triangles, not a closed manifold after repair, zero volume, rays from
-the centroid that miss, as for a ring) is reported with its reason and skipped; the rest go through.
+Holes are closed first (column ``holes_closed``). A file of several parts (separate bodies, as a
+segmentation can leave) keeps its largest closed part; column ``parts`` counts them and the report
+notes each such file. Each file is checked on its own; a broken one (empty, unreadable, NaN, no
+triangles, no closed part after repair, zero volume, rays from the centroid that miss, as for a
+ring) is reported with its reason and skipped; the rest go through. The Sand Atlas mesh download
+(a zip of STL files in µm, one grain per file) imports as it is, with ``unit="um"``.
 """
 
 from __future__ import annotations
@@ -17,15 +22,18 @@ import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from sandgen.geometry.io import FORMATS, MeshReadError, read_mesh
 from sandgen.geometry.metrics import grain_metrics, is_watertight
+from sandgen.geometry.sphere import min_sphere_diameter
+from sandgen.geometry.stats import DESCRIPTOR_KEYS
 from sandgen.geometry.template import sphere_template
 
 UNITS = {"mm": 1.0, "um": 1e-3}  # "voxel" takes its size in mm from the caller
-BEFORE_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices")
+BEFORE_KEYS = ("D", "C", "F", "E", "volume", "area", "watertight", "n_vertices", *DESCRIPTOR_KEYS)
 
 
 class MeshImportError(ValueError):
@@ -34,71 +42,89 @@ class MeshImportError(ValueError):
 
 @dataclass
 class ImportReport:
-    """Outcome of an import: names written, per-file errors, count of ignored (non-mesh) files."""
+    """Outcome of an import: names written, per-file errors, per-file notes (parts dropped), count
+    of ignored (non-mesh) files."""
 
     imported: list[str] = field(default_factory=list)
     errors: list[dict] = field(default_factory=list)
+    notes: list[dict] = field(default_factory=list)
     ignored: int = 0
 
     def summary(self) -> dict:
         return {"imported": len(self.imported), "skipped": len(self.errors), "ignored_files": self.ignored,
-                "errors": self.errors}
+                "errors": self.errors, "notes": self.notes}
 
 
-def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
-    """Weld duplicate vertices, drop degenerate faces, fix winding and close holes.
+class ImportedMesh(NamedTuple):
+    """One file in the template form: vertices (n, 3) mm about the volume centroid, the original's
+    metrics (mm, after closing), whether holes were closed, the number of parts of the file and the
+    factor that restored the original's D."""
+
+    vertices: np.ndarray
+    before: dict
+    holes_closed: bool
+    parts: int
+    scale: float
+
+
+def close_mesh(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, int]:
+    """Weld duplicate vertices, drop degenerate faces, fix winding and close holes; keep the largest
+    closed part of a mesh of several.
 
     Holes are filled by trimesh (single triangles and quads), then by PyMeshLab's hole closing (any
-    size); edges shared by more than two faces are not repaired. Of several separate bodies, the
-    largest is kept when the others are specks (under 1 % of its volume); otherwise it is an error.
+    size); edges shared by more than two faces are not repaired. Each separate part is closed on its
+    own and the closed one of largest volume is kept.
 
     Returns
     -------
-    vertices, faces of a watertight mesh with outward faces; whether holes had to be closed.
+    vertices, faces of a watertight mesh with outward faces; whether holes had to be closed (in the
+    kept part); the number of parts of the mesh.
 
     Raises
     ------
-    MeshImportError when the mesh stays open or has zero volume.
+    MeshImportError when no part can be closed or the kept part has zero volume.
     """
+    import trimesh
+
+    with np.errstate(all="ignore"):  # trimesh divides by zero volumes of flat meshes
+        mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
+        parts = mesh.split(only_watertight=False) if mesh.body_count > 1 else [mesh]
+        closed, reasons = [], []
+        for part in parts:
+            try:
+                closed.append(_close_part(part))
+            except MeshImportError as exc:
+                reasons.append(str(exc))
+        if not closed:
+            raise MeshImportError(reasons[0] if len(parts) == 1 else f"none of the {len(parts)} parts is closed ({reasons[0]})")
+        mesh, repaired = max(closed, key=lambda c: c[0].volume)
+        if not mesh.volume > 0:
+            raise MeshImportError("mesh encloses no volume")
+    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), repaired, len(parts)
+
+
+def _close_part(mesh):
+    """(watertight outward mesh, whether holes were closed) of one connected part, or MeshImportError."""
     import trimesh
 
     from sandgen.geometry.meshing import close_holes
 
-    with np.errstate(all="ignore"):  # trimesh divides by zero volumes of flat meshes
-        mesh = trimesh.Trimesh(vertices, faces, process=True, validate=True)
-        repaired = not mesh.is_watertight
-        if repaired:
-            trimesh.repair.fix_winding(mesh)
-            trimesh.repair.fill_holes(mesh)
-        if not mesh.is_watertight:
-            mesh = trimesh.Trimesh(*close_holes(mesh.vertices, mesh.faces), process=True, validate=True)
-            trimesh.repair.fix_winding(mesh)
-        if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
-            per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
-            raise MeshImportError(
-                f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
-                f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
-            )
-        if mesh.body_count > 1:
-            mesh = _main_body(mesh)
-        if mesh.volume < 0:
-            mesh.invert()
-        if not mesh.volume > 0:
-            raise MeshImportError("mesh encloses no volume")
-    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64), repaired
-
-
-SPECK_FRACTION = 0.01  # bodies below this fraction of the largest one's volume are dropped as specks
-
-
-def _main_body(mesh):
-    """The largest closed body of a multi-body mesh when the others are specks, else MeshImportError."""
-    bodies = sorted(mesh.split(only_watertight=False), key=lambda b: abs(b.volume), reverse=True)
-    big = abs(bodies[0].volume)
-    others = [abs(b.volume) for b in bodies[1:]]
-    if max(others) >= SPECK_FRACTION * big:
-        raise MeshImportError(f"file holds {len(bodies)} separate bodies (one grain per file expected)")
-    return bodies[0]
+    repaired = not mesh.is_watertight
+    if repaired:
+        trimesh.repair.fix_winding(mesh)
+        trimesh.repair.fill_holes(mesh)
+    if not mesh.is_watertight:
+        mesh = trimesh.Trimesh(*close_holes(mesh.vertices, mesh.faces), process=True, validate=True)
+        trimesh.repair.fix_winding(mesh)
+    if not mesh.is_watertight or not is_watertight(np.asarray(mesh.faces), len(mesh.vertices)):
+        per_edge = np.unique(trimesh.grouping.hashable_rows(mesh.edges_sorted), return_counts=True)[1]
+        raise MeshImportError(
+            f"mesh is not a closed manifold ({int(np.sum(per_edge == 1))} open edges, "
+            f"{int(np.sum(per_edge > 2))} edges shared by more than two faces) and could not be repaired"
+        )
+    if mesh.volume < 0:
+        mesh.invert()
+    return mesh, repaired
 
 
 def volume_centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -178,8 +204,8 @@ def resample_star(vertices: np.ndarray, faces: np.ndarray, n: int = 600) -> np.n
     return radius[:, None] * u
 
 
-def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, dict, bool]:
-    """One file to the template form.
+def import_mesh(path: Path, scale_mm: float, n: int = 600) -> ImportedMesh:
+    """One file to the template form, scaled so that its D equals the original's.
 
     Parameters
     ----------
@@ -187,8 +213,7 @@ def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, 
 
     Returns
     -------
-    (n, 3) vertices in mm, metrics of the original mesh (mm, after closing its holes), and
-    whether holes had to be closed.
+    ImportedMesh (vertices in mm).
 
     Raises
     ------
@@ -196,9 +221,11 @@ def import_mesh(path: Path, scale_mm: float, n: int = 600) -> tuple[np.ndarray, 
     """
     v, f = read_mesh(path)
     v = v * scale_mm
-    v, f, repaired = close_mesh(v, f)
+    v, f, repaired, parts = close_mesh(v, f)
     before = grain_metrics(v, f)
-    return resample_star(v, f, n), before, repaired
+    star = resample_star(v, f, n)
+    scale = before["D"] / min_sphere_diameter(star)
+    return ImportedMesh(star * scale, before, repaired, parts, float(scale))
 
 
 def _safe_name(stem: str, taken: set[str]) -> str:
@@ -250,8 +277,8 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
             except zipfile.BadZipFile as exc:
                 raise ValueError(f"{src} is not a readable zip archive ({exc})") from None
             report = import_folder(Path(tmp), out, unit=unit, voxel_size=voxel_size, progress=progress)
-            for error in report.errors:
-                error["file"] = f"{src}:{Path(error['file']).relative_to(tmp)}"
+            for entry in report.errors + report.notes:
+                entry["file"] = f"{src}:{Path(entry['file']).relative_to(tmp)}"
             if report.imported:
                 meta_path = Path(out) / "meta.json"
                 meta = json.loads(meta_path.read_text())
@@ -262,10 +289,10 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
     meshes_in = [p for p in files if p.suffix.lower().lstrip(".") in FORMATS]
     report = ImportReport(ignored=len(files) - len(meshes_in))
     faces = np.array(sphere_template(600).faces)  # one array shared by all imported grains
-    names, meshes, before, repairs, sources, taken = [], [], [], [], [], set()
+    names, meshes, done, sources, taken = [], [], [], [], set()
     for path in tqdm(meshes_in, desc="import", unit="mesh", disable=not progress):
         try:
-            verts, m, repaired = import_mesh(path, scale)
+            got = import_mesh(path, scale)
         except (MeshReadError, MeshImportError) as exc:
             report.errors.append({"file": str(path), "reason": str(exc)})
             continue
@@ -273,16 +300,20 @@ def import_folder(src: Path, out: Path, unit: str = "mm", voxel_size: float | No
             report.errors.append({"file": str(path), "reason": f"{type(exc).__name__}: {exc}"})
             continue
         names.append(_safe_name(path.stem, taken))
-        meshes.append((verts, faces))
-        before.append(m)
-        repairs.append(repaired)
+        meshes.append((got.vertices, faces))
+        done.append(got)
         sources.append(str(path.relative_to(src)) if src.is_dir() else path.name)
+        if got.parts > 1:
+            report.notes.append({"file": str(path), "note": f"kept the largest closed of {got.parts} parts"})
     if names:
-        extra = {f"{k}_before": [m[k] for m in before] for k in BEFORE_KEYS}
-        extra["holes_closed"] = repairs
+        extra = {f"{k}_before": [g.before[k] for g in done] for k in BEFORE_KEYS}
+        extra["holes_closed"] = [g.holes_closed for g in done]
+        extra["parts"] = [g.parts for g in done]
+        extra["resample_scale"] = [g.scale for g in done]
         extra["source"] = sources
         meta = {"kind": "imported", "source": str(src), "source_unit": unit, "scale_mm_per_unit": scale,
-                "resampling": "star-shaped ray casting of the 600-direction template from the volume centroid"}
+                "resampling": "star-shaped ray casting of the 600-direction template from the volume centroid, "
+                                  "scaled to the original's D"}
         write_grain_folder(out, names, meshes, meta, extra_columns=extra)
     report.imported = names
     return report
