@@ -12,14 +12,14 @@ from services.api.app import create_app
 
 @pytest.fixture(scope="module")
 def api_catalog(tmp_path_factory):
-    """(settings, job id, (N, 4) array of D C F E) of a catalog of 150 measured synthetic grains."""
+    """(settings, job id, (N, 5) array of D C F E convexity) of a catalog of 150 measured synthetic grains."""
     tmp = tmp_path_factory.mktemp("api")
     settings = Settings(database_url=f"sqlite:///{tmp / 'catalog.sqlite'}", celery_broker_url=None,
                         sandgen_data_dir=tmp, sandgen_embedded_worker=False, sandgen_model_dir=tmp / "no-model")
     upgrade(settings.catalog_url)
     grains = ellipsoid_grains(150, seed=3)
     job_id = seed_catalog(settings, grains, batch_size=50)
-    yield settings, job_id, np.array([[g.metrics[k] for k in "DCFE"] for g in grains])
+    yield settings, job_id, np.array([[g.metrics[k] for k in ("D", "C", "F", "E", "convexity")] for g in grains])
     engine_for(settings.catalog_url).dispose()
 
 

@@ -83,7 +83,20 @@ def test_stats_equal_the_geometry_summary_of_the_filtered_set(client, api_catalo
     assert got["count"] == want["count"] == keep.sum()
     for part in ("size", "shape"):
         assert got[part] == pytest.approx(want[part], rel=1e-9)
-    assert client.get("/stats", params={"d_min": 9}).json() == {"count": 0, "size": None, "shape": None}
+    assert client.get("/stats", params={"d_min": 9}).json() == {"count": 0, "size": None, "shape": None, "descriptors": None}
+
+
+def test_convexity_filter_on_grains_and_stats(client, api_catalog):
+    _, _, m = api_catalog
+    lo, hi = np.percentile(m[:, 4], [25, 80])
+    items = _all(client, {"convexity_min": lo, "convexity_max": hi, "d_max": 0.4})
+    keep = (m[:, 4] >= lo) & (m[:, 4] <= hi) & (m[:, 0] <= 0.4)
+    assert 0 < len(items) == keep.sum() < len(m)
+    assert all(lo <= g["convexity"] <= hi for g in items)
+    assert {"flatness", "elongation", "sphericity", "convexity"} <= set(items[0])
+    got = client.get("/stats", params={"convexity_min": lo, "convexity_max": hi, "d_max": 0.4}).json()
+    assert got["count"] == keep.sum()
+    assert got["descriptors"]["convexity_median"] == pytest.approx(np.median(m[keep, 4]), rel=1e-9)
 
 
 def test_health_and_readiness_reasons(client):

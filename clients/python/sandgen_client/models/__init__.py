@@ -9,6 +9,7 @@ from .assembly_request_format import AssemblyRequestFormat
 from .assembly_request_source import AssemblyRequestSource
 from .batch_counts import BatchCounts
 from .container_spec import ContainerSpec
+from .descriptor_stats import DescriptorStats
 from .generate_request import GenerateRequest
 from .generate_request_backend_type_0 import GenerateRequestBackendType0
 from .generate_request_sampler_type_0 import GenerateRequestSamplerType0
@@ -45,6 +46,7 @@ __all__ = (
     "AssemblyRequestSource",
     "BatchCounts",
     "ContainerSpec",
+    "DescriptorStats",
     "GenerateRequest",
     "GenerateRequestBackendType0",
     "GenerateRequestSamplerType0",

@@ -31,7 +31,10 @@ class GrainOut:
             f (float): Flatness (f1-f2)/f1.
             area (float): mm^2
             batch_index (int):
+            convexity (float | None): Convexity V / V(convex hull) (depends on mesh resolution).
             created_at (datetime.datetime):
+            elongation (float | None): Sand Atlas elongation: middle / major axis of the inertia ellipsoid.
+            flatness (float | None): Sand Atlas flatness: minor / middle axis of the inertia ellipsoid (null: not measured).
             id (str):
             job_id (None | str):
             mesh_url (str):
@@ -39,6 +42,7 @@ class GrainOut:
             n_vertices (int):
             sample_index (int):
             seed (int):
+            sphericity (float | None): True sphericity pi^(1/3) (6 V)^(2/3) / A (depends on mesh resolution).
             volume (float): mm^3
             watertight (bool):
      """
@@ -49,7 +53,10 @@ class GrainOut:
     f: float
     area: float
     batch_index: int
+    convexity: float | None
     created_at: datetime.datetime
+    elongation: float | None
+    flatness: float | None
     id: str
     job_id: None | str
     mesh_url: str
@@ -57,6 +64,7 @@ class GrainOut:
     n_vertices: int
     sample_index: int
     seed: int
+    sphericity: float | None
     volume: float
     watertight: bool
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -78,7 +86,16 @@ class GrainOut:
 
         batch_index = self.batch_index
 
+        convexity: float | None
+        convexity = self.convexity
+
         created_at = self.created_at.isoformat()
+
+        elongation: float | None
+        elongation = self.elongation
+
+        flatness: float | None
+        flatness = self.flatness
 
         id = self.id
 
@@ -95,6 +112,9 @@ class GrainOut:
 
         seed = self.seed
 
+        sphericity: float | None
+        sphericity = self.sphericity
+
         volume = self.volume
 
         watertight = self.watertight
@@ -109,7 +129,10 @@ class GrainOut:
             "F": f,
             "area": area,
             "batch_index": batch_index,
+            "convexity": convexity,
             "created_at": created_at,
+            "elongation": elongation,
+            "flatness": flatness,
             "id": id,
             "job_id": job_id,
             "mesh_url": mesh_url,
@@ -117,6 +140,7 @@ class GrainOut:
             "n_vertices": n_vertices,
             "sample_index": sample_index,
             "seed": seed,
+            "sphericity": sphericity,
             "volume": volume,
             "watertight": watertight,
         })
@@ -140,9 +164,33 @@ class GrainOut:
 
         batch_index = d.pop("batch_index")
 
+        def _parse_convexity(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        convexity = _parse_convexity(d.pop("convexity"))
+
+
         created_at = datetime.datetime.fromisoformat(d.pop("created_at"))
 
 
+
+
+        def _parse_elongation(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        elongation = _parse_elongation(d.pop("elongation"))
+
+
+        def _parse_flatness(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        flatness = _parse_flatness(d.pop("flatness"))
 
 
         id = d.pop("id")
@@ -165,6 +213,14 @@ class GrainOut:
 
         seed = d.pop("seed")
 
+        def _parse_sphericity(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        sphericity = _parse_sphericity(d.pop("sphericity"))
+
+
         volume = d.pop("volume")
 
         watertight = d.pop("watertight")
@@ -176,7 +232,10 @@ class GrainOut:
             f=f,
             area=area,
             batch_index=batch_index,
+            convexity=convexity,
             created_at=created_at,
+            elongation=elongation,
+            flatness=flatness,
             id=id,
             job_id=job_id,
             mesh_url=mesh_url,
@@ -184,6 +243,7 @@ class GrainOut:
             n_vertices=n_vertices,
             sample_index=sample_index,
             seed=seed,
+            sphericity=sphericity,
             volume=volume,
             watertight=watertight,
         )

@@ -8,9 +8,11 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.descriptor_stats import DescriptorStats
   from ..models.shape_stats import ShapeStats
   from ..models.size_stats import SizeStats
 
@@ -24,17 +26,20 @@ T = TypeVar("T", bound="StatsOut")
 
 @_attrs_define
 class StatsOut:
-    """ The paper's size and shape table for the filtered grains (size and shape null when count is 0).
+    """ The paper's size and shape table and the Sand Atlas descriptor table for the filtered grains
+    (size and shape null when count is 0; descriptors null when no matching grain has them measured).
 
         Attributes:
             count (int):
             shape (None | ShapeStats):
             size (None | SizeStats):
+            descriptors (DescriptorStats | None | Unset):
      """
 
     count: int
     shape: None | ShapeStats
     size: None | SizeStats
+    descriptors: DescriptorStats | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -42,6 +47,7 @@ class StatsOut:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.descriptor_stats import DescriptorStats # noqa: PLC0415
         from ..models.shape_stats import ShapeStats # noqa: PLC0415
         from ..models.size_stats import SizeStats # noqa: PLC0415
         count = self.count
@@ -58,6 +64,14 @@ class StatsOut:
         else:
             size = self.size
 
+        descriptors: dict[str, Any] | None | Unset
+        if isinstance(self.descriptors, Unset):
+            descriptors = UNSET
+        elif isinstance(self.descriptors, DescriptorStats):
+            descriptors = self.descriptors.to_dict()
+        else:
+            descriptors = self.descriptors
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -66,6 +80,8 @@ class StatsOut:
             "shape": shape,
             "size": size,
         })
+        if descriptors is not UNSET:
+            field_dict["descriptors"] = descriptors
 
         return field_dict
 
@@ -73,6 +89,7 @@ class StatsOut:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.descriptor_stats import DescriptorStats # noqa: PLC0415
         from ..models.shape_stats import ShapeStats # noqa: PLC0415
         from ..models.size_stats import SizeStats # noqa: PLC0415
         d = dict(src_dict)
@@ -114,10 +131,31 @@ class StatsOut:
         size = _parse_size(d.pop("size"))
 
 
+        def _parse_descriptors(data: object) -> DescriptorStats | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                descriptors_type_0 = DescriptorStats.from_dict(data)
+
+
+
+                return descriptors_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DescriptorStats | None | Unset, data)
+
+        descriptors = _parse_descriptors(d.pop("descriptors", UNSET))
+
+
         stats_out = cls(
             count=count,
             shape=shape,
             size=size,
+            descriptors=descriptors,
         )
 
 

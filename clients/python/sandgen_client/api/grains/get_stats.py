@@ -27,6 +27,8 @@ def _get_kwargs(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
@@ -99,6 +101,20 @@ def _get_kwargs(
     else:
         json_cfe = cfe
     params["cfe"] = json_cfe
+
+    json_convexity_min: float | None | Unset
+    if isinstance(convexity_min, Unset):
+        json_convexity_min = UNSET
+    else:
+        json_convexity_min = convexity_min
+    params["convexity_min"] = json_convexity_min
+
+    json_convexity_max: float | None | Unset
+    if isinstance(convexity_max, Unset):
+        json_convexity_max = UNSET
+    else:
+        json_convexity_max = convexity_max
+    params["convexity_max"] = json_convexity_max
 
     json_model: None | str | Unset
     if isinstance(model, Unset):
@@ -178,14 +194,16 @@ def sync_detailed(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
 
-     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
-    grains.
+     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) and the Sand Atlas
+    descriptor table (flatness, elongation, sphericity, convexity) of the filtered grains.
 
     Args:
         d_min (float | None | Unset): Smallest D, mm (inclusive).
@@ -199,6 +217,9 @@ def sync_detailed(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -221,6 +242,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -244,14 +267,16 @@ def sync(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
 
-     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
-    grains.
+     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) and the Sand Atlas
+    descriptor table (flatness, elongation, sphericity, convexity) of the filtered grains.
 
     Args:
         d_min (float | None | Unset): Smallest D, mm (inclusive).
@@ -265,6 +290,9 @@ def sync(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -288,6 +316,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -305,14 +335,16 @@ async def asyncio_detailed(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
 
-     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
-    grains.
+     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) and the Sand Atlas
+    descriptor table (flatness, elongation, sphericity, convexity) of the filtered grains.
 
     Args:
         d_min (float | None | Unset): Smallest D, mm (inclusive).
@@ -326,6 +358,9 @@ async def asyncio_detailed(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -348,6 +383,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -371,14 +408,16 @@ async def asyncio(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
 
-     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) of the filtered
-    grains.
+     The paper's size and shape table (D10 D30 D60 Cu Cc ..., C/F/E mean median std) and the Sand Atlas
+    descriptor table (flatness, elongation, sphericity, convexity) of the filtered grains.
 
     Args:
         d_min (float | None | Unset): Smallest D, mm (inclusive).
@@ -392,6 +431,9 @@ async def asyncio(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -415,6 +457,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 

@@ -33,6 +33,8 @@ def _get_kwargs(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
@@ -127,6 +129,20 @@ def _get_kwargs(
         json_cfe = cfe
     params["cfe"] = json_cfe
 
+    json_convexity_min: float | None | Unset
+    if isinstance(convexity_min, Unset):
+        json_convexity_min = UNSET
+    else:
+        json_convexity_min = convexity_min
+    params["convexity_min"] = json_convexity_min
+
+    json_convexity_max: float | None | Unset
+    if isinstance(convexity_max, Unset):
+        json_convexity_max = UNSET
+    else:
+        json_convexity_max = convexity_max
+    params["convexity_max"] = json_convexity_max
+
     json_model: None | str | Unset
     if isinstance(model, Unset):
         json_model = UNSET
@@ -209,13 +225,15 @@ def sync_detailed(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
 
-     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+     Grains matching a D range, a C/F/E region and a convexity range, sorted by D, cursor-paginated.
 
     CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
 
@@ -235,6 +253,9 @@ def sync_detailed(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -261,6 +282,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -288,13 +311,15 @@ def sync(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
 
-     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+     Grains matching a D range, a C/F/E region and a convexity range, sorted by D, cursor-paginated.
 
     CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
 
@@ -314,6 +339,9 @@ def sync(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -341,6 +369,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -362,13 +392,15 @@ async def asyncio_detailed(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
 
-     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+     Grains matching a D range, a C/F/E region and a convexity range, sorted by D, cursor-paginated.
 
     CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
 
@@ -388,6 +420,9 @@ async def asyncio_detailed(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -414,6 +449,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
@@ -441,13 +478,15 @@ async def asyncio(
     e_min: float | None | Unset = UNSET,
     e_max: float | None | Unset = UNSET,
     cfe: None | str | Unset = UNSET,
+    convexity_min: float | None | Unset = UNSET,
+    convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
 
 ) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
 
-     Grains matching a D range and a C/F/E region, sorted by D, cursor-paginated.
+     Grains matching a D range, a C/F/E region and a convexity range, sorted by D, cursor-paginated.
 
     CSV pages carry the next cursor in the `X-Next-Cursor` header (absent on the last page).
 
@@ -467,6 +506,9 @@ async def asyncio(
         cfe (None | str | Unset): Compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI`; an empty
             side is open, e.g. `0.3:0.6,:0.4,0.1:` = C in [0.3, 0.6], F <= 0.4, E >= 0.1. Use either
             cfe or c_/f_/e_ bounds.
+        convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
+            without it are left out.
+        convexity_max (float | None | Unset): Largest convexity (inclusive).
         model (None | str | Unset): Model version.
         job (None | str | Unset): Generation job id.
 
@@ -494,6 +536,8 @@ f_max=f_max,
 e_min=e_min,
 e_max=e_max,
 cfe=cfe,
+convexity_min=convexity_min,
+convexity_max=convexity_max,
 model=model,
 job=job,
 
