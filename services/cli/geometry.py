@@ -1,4 +1,4 @@
-"""`sandgen` commands of the geometry area: synth, import, metrics, stats, bench geometry."""
+"""`sandgen` commands of the geometry area: synth, import, metrics, stats, bench geometry and resolution."""
 
 from __future__ import annotations
 
@@ -200,6 +200,31 @@ def bench_geometry(
     emit(result, as_json, text)
 
 
+def bench_resolution(
+    n: int = typer.Option(400, "--n", min=1, help="Number of synthetic grains."),
+    seed: int = typer.Option(0, "--seed", min=0),
+    fine: int = typer.Option(10242, "--fine", min=601, help="Vertices of the fine template."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Resolution bias of the shape descriptors: the same synthetic grains at 600 vertices and on a
+    finer template, beside the real sand's medians (The Sand Atlas, Ottawa, CC BY 4.0)."""
+    import numpy as np
+
+    from sandgen.data.resolution import resolution_bias
+    from sandgen.data.sand_atlas import load_reference
+
+    res = resolution_bias(n, seed, fine, progress=progress_enabled())
+    info, atlas = load_reference("ottawa")
+    res["real"] = {"reference": info, "medians": {k: float(np.median(atlas[k])) for k in ("flatness", "elongation", "sphericity", "convexity")}}
+    lines = [f"{n} grains, seed {seed}: median at 600 and {fine} vertices, per-grain bias (fine - 600: median, 5-95 %)",
+             f"{'':<12}{'600':>8}{fine:>8}{'bias':>9}{'5 %':>9}{'95 %':>9}{'Ottawa':>9}"]
+    for k, d in res["descriptors"].items():
+        real = res["real"]["medians"].get(k)
+        lines.append(f"{k:<12}{d['median_600']:>8.3f}{d['median_fine']:>8.3f}{d['bias_median']:>+9.3f}{d['bias_p5']:>+9.3f}"
+                     f"{d['bias_p95']:>+9.3f}" + (f"{real:>9.3f}" if real is not None else ""))
+    emit(res, as_json, "\n".join(lines))
+
+
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
     app.command("synth")(synth)
@@ -207,3 +232,4 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     app.command("metrics")(metrics)
     app.command("stats")(stats)
     bench.command("geometry")(bench_geometry)
+    bench.command("resolution")(bench_resolution)

@@ -53,9 +53,16 @@ def test_size_law_is_fitted_to_the_paper():
     assert q(grid).std() == pytest.approx(PAPER["size"]["std"], rel=1e-4)
 
 
+@pytest.fixture(scope="module")
+def grains_of_seed():
+    """synth_grains(1542, seed), made once per seed for this module's calibration tests."""
+    made = {}
+    return lambda seed: made.setdefault(seed, synth_grains(1542, seed=seed))
+
+
 @pytest.mark.parametrize("seed", [0, 1])  # 0 is the seed of the issue (and of the fit), 1 is not
-def test_calibration_against_the_paper_database_row(seed):
-    verts, faces = synth_grains(1542, seed=seed)
+def test_calibration_against_the_paper_database_row(seed, grains_of_seed):
+    verts, faces = grains_of_seed(seed)
     D = np.array([min_sphere_diameter(v) for v in verts])
     C, F, E = cfe(verts, faces)
     s = summary(D, C, F, E)
@@ -66,6 +73,25 @@ def test_calibration_against_the_paper_database_row(seed):
     for key in ("C", "F", "E"):
         assert s["shape"][f"{key}_mean"] == pytest.approx(PAPER["shape"][f"{key}_mean"], abs=0.02), key
         assert s["shape"][f"{key}_std"] == pytest.approx(PAPER["shape"][f"{key}_std"], abs=0.03), key
+
+
+def test_calibration_against_real_ottawa_sand(grains_of_seed):
+    # The targets on `synth --n 1542 --seed 0`: median convexity within 0.02, median flatness and
+    # elongation within 0.03, two-sample KS distance of each below 0.12.
+    from scipy.stats import ks_2samp
+
+    from sandgen.data.sand_atlas import load_reference
+    from sandgen.geometry.metrics import hull_volume, inertia_axes, volume
+
+    _, real = load_reference("ottawa")
+    verts, faces = grains_of_seed(0)
+    axes = inertia_axes(verts, faces)
+    measured = {"convexity": volume(verts, faces) / np.array([hull_volume(v) for v in verts]),
+                "flatness": axes[:, 2] / axes[:, 1], "elongation": axes[:, 1] / axes[:, 0]}
+    for key, tolerance in (("convexity", 0.02), ("flatness", 0.03), ("elongation", 0.03)):
+        got = measured[key]
+        assert np.median(got) == pytest.approx(np.median(real[key]), abs=tolerance), key
+        assert ks_2samp(got, real[key]).statistic < 0.12, key
 
 
 def test_shape_fit_recovers_from_a_perturbed_start():

@@ -11,9 +11,11 @@ orders, normalised so that g has root-mean-square s over the sphere: the power-l
 describe sand morphology in the spherical-harmonic literature. The roughness s varies per grain
 (log-normal around ``rough``). rho_E is the radius of an ellipsoid
 of semi-axes (1, b, c) along a direction, R a uniformly random rotation. The axis ratios b/a ("form
-elongation") and c/b ("form flatness") are Beta distributed; their parameters and the roughness
-were fitted (``fit_shape_params``) so that the population C/F/E means and standard deviations
-match the paper's database row.
+elongation") and c/b ("form flatness") are Beta distributed. Their parameters, the roughness, its
+spread and the spectrum's slope were fitted jointly (``fit_shape_params``, weight 0.5) to two
+targets: the paper's database row (C/F/E means and standard deviations) and real Ottawa sand from
+The Sand Atlas (``sandgen.data.sand_atlas``: medians and KS distances of convexity and of the
+inertia-ellipsoid flatness and elongation), on ``synth --n 1542 --seed 0``.
 
 Size. Target diameters come from a smooth monotone inverse CDF (PCHIP) through the paper's min,
 D10, D30, median, D60 and max, with two upper-tail knots fitted so that the law's mean and std are
@@ -22,10 +24,10 @@ probability stratum, shuffled), so a set of N grains reproduces the gradation cl
 
 Everything is deterministic per seed (one numpy Generator, fixed draw order).
 
-Limits. The fit constrains C/F/E means and spreads only, and these do not pin the model down
-(roughness and form trade off). The fitted grains are rather lumpy: over 500 grains of seed 0,
-solidity (volume / convex-hull volume) has median 0.86 (5-95 %: 0.73-0.93) and Wadell sphericity
-median 0.83; a fit that also targets measured solidity would need real scans to take it from.
+Limits. Convexity and sphericity depend on the mesh resolution; the fit holds convexity at 600
+vertices, where the real table's 7.3 µm scan resolves finer detail (sandgen.data.resolution measures
+the stand-in's own bias). True sphericity is not fitted. The grains are star-shaped, so no
+overhangs or re-entrant pockets.
 """
 
 from __future__ import annotations
@@ -50,14 +52,15 @@ class ShapeParams:
     Axis ratios are Beta distributed, given by mean and concentration (a + b) of the Beta law.
     """
 
-    elong_mean: float = 0.9131  # mean of b/a (intermediate / major semi-axis)
-    elong_conc: float = 12.246
-    flat_mean: float = 0.6993  # mean of c/b (minor / intermediate semi-axis)
-    flat_conc: float = 12.407
-    rough: float = 0.19865  # median standard deviation of the log-radius field g
-    rough_spread: float = 0.25  # log-normal spread of the per-grain roughness
-    beta: float = 3.0  # degree power spectrum exponent, P_l ~ l^-beta
+    elong_mean: float = 0.8144  # mean of b/a (intermediate / major semi-axis)
+    elong_conc: float = 13.41
+    flat_mean: float = 0.7652  # mean of c/b (minor / intermediate semi-axis)
+    flat_conc: float = 12.41
+    rough: float = 0.1260  # median standard deviation of the log-radius field g
+    rough_spread: float = 0.2340  # log-normal spread of the per-grain roughness
+    beta: float = 3.113  # degree power spectrum exponent, P_l ~ l^-beta
     l_max: int = 16
+    l_min: int = 2  # lowest degree of the rough field (degree 2 is itself an ellipsoidal form)
 
 
 @dataclass(frozen=True)
@@ -122,6 +125,8 @@ def unit_shapes(rng: np.random.Generator, n: int, params: ShapeParams = ShapePar
     """
     u = sphere_template(n_vertices).directions
     basis, degree = sh_basis(n_vertices, params.l_max)
+    if params.l_min > 2:
+        basis, degree = basis[degree >= params.l_min], degree[degree >= params.l_min]
     # Degree power P_l ~ l^-beta shared among the 2l+1 coefficients, scaled so that the field's
     # mean square over the sphere, sum_lm a_lm^2 / (4 pi), has expectation 1 before roughness s.
     var = degree.astype(np.float64) ** (-params.beta) / (2 * degree + 1)
@@ -165,24 +170,27 @@ def target_sizes(rng: np.random.Generator, n: int, params: SizeParams = SizePara
     return size_quantile(params)(u)
 
 
-def synth_grains(n: int, seed: int, shape: ShapeParams = ShapeParams(), size: SizeParams = SizeParams()):
+def synth_grains(n: int, seed: int, shape: ShapeParams = ShapeParams(), size: SizeParams = SizeParams(),
+                 n_vertices: int = 600):
     """Generate n F50-like grains.
 
     Parameters
     ----------
     n : number of grains; seed : integer seed (same seed, same grains).
+    n_vertices : template size; the shape field and the draws do not depend on it, so a finer
+    template gives the same grains at a finer resolution (each sized to its target D again).
 
     Returns
     -------
-    vertices : (n, 600, 3) float64 in mm, vertex i on template direction i from the origin (the
-    star centre; the vertex centroid is near, not at, the origin); faces : (1196, 3) int64, the
-    template's, shared by all.
+    vertices : (n, n_vertices, 3) float64 in mm, vertex i on template direction i from the origin
+    (the star centre; the vertex centroid is near, not at, the origin); faces : (2 n_vertices - 4, 3)
+    int64, the template's, shared by all.
     """
     if n < 1:
         raise ValueError("n must be at least 1")
-    template = sphere_template(600)
+    template = sphere_template(n_vertices)
     rng = np.random.default_rng(seed)
-    radii = unit_shapes(rng, n, shape)
+    radii = unit_shapes(rng, n, shape, n_vertices)
     sizes = target_sizes(rng, n, size)
     verts = radii[:, :, None] * template.directions[None, :, :]
     d0 = np.array([min_sphere_diameter(v) for v in verts])
@@ -223,41 +231,106 @@ def fit_size_params(table: dict) -> SizeParams:
     return law(least_squares(residual, start).x)
 
 
-def fit_shape_params(table: dict, n: int = 1542, seed: int = 0, start: ShapeParams = ShapeParams(), max_evals: int = 300) -> ShapeParams:
-    """Fit the axis-ratio laws and the roughness to a shape table (a few minutes).
+#: free parameters of the shape fit and their transforms to an unbounded search space
+_FREE = {
+    "elong_mean": "logit", "elong_conc": "log", "flat_mean": "logit", "flat_conc": "log",
+    "rough": "log", "rough_spread": "log", "beta": "log",
+}
+PAPER_KEYS = ("C_mean", "F_mean", "E_mean", "C_std", "F_std", "E_std")
+ATLAS_TARGETS = ("convexity", "flatness", "elongation")
+# misfit scales: a gap of one scale costs 1 (a tenth to a half of the acceptance tolerances)
+_SCALE = {"mean": 0.005, "std": 0.01, "median": 0.005, "ks": 0.04}
 
-    Minimises the squared misfit of C/F/E means and standard deviations of n unit shapes drawn with
-    a fixed seed (common random numbers, so the objective is smooth), by Nelder-Mead.
+
+def shape_figures(params: ShapeParams, n: int = 1542, seed: int = 0, atlas: dict | None = None) -> dict:
+    """C/F/E means and spreads of n unit shapes (seed fixed) and, against a real-sand table, the
+    medians and two-sample KS distances of convexity, flatness and elongation.
+
+    Parameters
+    ----------
+    atlas : {descriptor: (N,) values} of real sand (sandgen.data.sand_atlas.load_reference), or None.
+
+    Returns
+    -------
+    dict: PAPER_KEYS, then for each of ATLAS_TARGETS its median and ``ks_<name>`` (with atlas).
+    """
+    from scipy.stats import ks_2samp
+
+    from sandgen.geometry.metrics import cfe, hull_volume, inertia_axes, volume
+
+    template = sphere_template(600)
+    v = unit_shapes(np.random.default_rng(seed), n, params)[:, :, None] * template.directions
+    c, f, e = cfe(v, template.faces)
+    out = dict(C_mean=c.mean(), F_mean=f.mean(), E_mean=e.mean(), C_std=c.std(), F_std=f.std(), E_std=e.std())
+    if atlas is not None:
+        axes = inertia_axes(v, template.faces)
+        got = {"convexity": volume(v, template.faces) / np.array([hull_volume(x) for x in v]),
+               "flatness": axes[:, 2] / axes[:, 1], "elongation": axes[:, 1] / axes[:, 0]}
+        for k in ATLAS_TARGETS:
+            out[k] = np.median(got[k])
+            out[f"ks_{k}"] = ks_2samp(got[k], atlas[k]).statistic
+    return {k: float(x) for k, x in out.items()}
+
+
+def shape_misfit(figures: dict, table: dict, atlas: dict | None = None, weight: float = 0.5) -> float:
+    """Weighted misfit of shape_figures: (1 - weight) x paper table + weight x real sand.
+
+    Each gap is divided by its scale (``_SCALE``) and squared; the paper part sums the C/F/E means
+    and standard deviations, the real-sand part the medians and KS distances of ATLAS_TARGETS.
+    """
+    paper = sum(((figures[k] - table[k]) / _SCALE[k.split("_")[1]]) ** 2 for k in PAPER_KEYS)
+    if atlas is None:
+        return paper
+    real = sum(((figures[k] - float(np.median(atlas[k]))) / _SCALE["median"]) ** 2
+               + (figures[f"ks_{k}"] / _SCALE["ks"]) ** 2 for k in ATLAS_TARGETS)
+    return (1.0 - weight) * paper + weight * real
+
+
+def fit_shape_params(table: dict, atlas: dict | None = None, weight: float = 0.5, n: int = 1542, seed: int = 0,
+                     start: ShapeParams = ShapeParams(), max_evals: int = 300, free: tuple = tuple(_FREE),
+                     progress: bool = False) -> ShapeParams:
+    """Fit the shape model to the paper's shape table and, optionally, to real sand (minutes).
+
+    Minimises shape_misfit of n unit shapes drawn with a fixed seed (common random numbers, so the
+    objective varies smoothly but for the KS steps) by Nelder-Mead over the ``free`` parameters.
 
     Parameters
     ----------
     table : dict with C_mean F_mean E_mean C_std F_std E_std (the paper's "database" shape row).
+    atlas : real-sand descriptors (sandgen.data.sand_atlas.load_reference) or None (paper only).
+    weight : share of the real sand in the misfit, 0 (paper only) to 1 (real sand only).
+    free : names of the fitted ShapeParams fields (the others are kept from ``start``).
+    progress : show a progress bar (stderr) with the best misfit so far.
 
     Returns
     -------
-    Fitted ShapeParams (beta, l_max and rough_spread kept from ``start``).
+    Fitted ShapeParams.
     """
     from dataclasses import replace
 
     from scipy.optimize import minimize
+    from tqdm import tqdm
 
-    from sandgen.geometry.metrics import cfe
-
-    keys = ("C_mean", "F_mean", "E_mean", "C_std", "F_std", "E_std")
-    template = sphere_template(600)
+    unknown = set(free) - set(_FREE)
+    if unknown:
+        raise ValueError(f"cannot fit {sorted(unknown)}: free parameters are {', '.join(_FREE)}")
+    to_x = {"logit": lambda p: np.log(p / (1.0 - p)), "log": np.log}
+    from_x = {"logit": lambda t: 1.0 / (1.0 + np.exp(-t)), "log": np.exp}
 
     def params(x):
-        sig = lambda t: 1.0 / (1.0 + np.exp(-t))
-        return replace(start, elong_mean=sig(x[0]), elong_conc=np.exp(x[1]), flat_mean=sig(x[2]),
-                       flat_conc=np.exp(x[3]), rough=np.exp(x[4]))
+        return replace(start, **{k: float(from_x[_FREE[k]](xi)) for k, xi in zip(free, x)})
+
+    bar = tqdm(total=max_evals, desc="shape fit", unit="eval", disable=not progress)
+    best = [np.inf]
 
     def loss(x):
-        r = unit_shapes(np.random.default_rng(seed), n, params(x))
-        c, f, e = cfe(r[:, :, None] * template.directions, template.faces)
-        got = dict(C_mean=c.mean(), F_mean=f.mean(), E_mean=e.mean(), C_std=c.std(), F_std=f.std(), E_std=e.std())
-        return sum((got[k] - table[k]) ** 2 for k in keys)
+        value = shape_misfit(shape_figures(params(x), n, seed, atlas), table, atlas, weight)
+        best[0] = min(best[0], value)
+        bar.update(1)
+        bar.set_postfix(best=f"{best[0]:.4g}")
+        return value
 
-    logit = lambda p: np.log(p / (1.0 - p))
-    x0 = [logit(start.elong_mean), np.log(start.elong_conc), logit(start.flat_mean), np.log(start.flat_conc), np.log(start.rough)]
+    x0 = [to_x[_FREE[k]](getattr(start, k)) for k in free]
     res = minimize(loss, x0, method="Nelder-Mead", options={"maxfev": max_evals, "xatol": 1e-4, "fatol": 1e-8})
+    bar.close()
     return params(res.x)

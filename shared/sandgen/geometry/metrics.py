@@ -118,7 +118,7 @@ def volume_moments(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray,
     s = p[0] + p[1] + p[2]
     vol = tet.sum(axis=-1)
     centroid = np.einsum("...m,...mi->...i", tet, s) / 4.0 / vol[..., None]
-    second = sum(np.einsum("...m,...mi,...mj->...ij", tet, q, q) for q in (*p, s)) / 20.0
+    second = sum(np.swapaxes(q * tet[..., None], -1, -2) @ q for q in (*p, s)) / 20.0
     central = second - vol[..., None, None] * centroid[..., :, None] * centroid[..., None, :]
     return vol, centroid + origin[..., 0, :], central
 
