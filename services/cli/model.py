@@ -138,7 +138,8 @@ def generate_cmd(
 
 def compare_cmd(
     generated: Path = typer.Argument(..., help="Grain folder of generated grains."),
-    reference: Path = typer.Argument(..., help="Grain folder of the reference (training) grains."),
+    reference: Optional[Path] = typer.Argument(None, help="Grain folder of the reference (training) grains."),
+    real: Optional[str] = typer.Option(None, "--real", help="Also compare the Sand Atlas descriptors with real sand: ottawa."),
     grains: int = typer.Option(256, help="Grains per set in the point-cloud metrics."),
     points: int = typer.Option(256, help="Points per grain in the point-cloud metrics."),
     heldout: Optional[Path] = typer.Option(None, help="Held-out grains (not trained on) for the memorisation baseline."),
@@ -147,20 +148,39 @@ def compare_cmd(
     card: Optional[Path] = typer.Option(None, "--card", help="Model directory whose model.json records these figures (evaluation block)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Compare generated grains with reference grains: the paper's tables, KS, MMD/COV/1-NNA-CD, memorisation."""
-    from sandgen.model.evaluation import compare_folders
+    """Compare generated grains with reference grains (the paper's tables, KS, MMD/COV/1-NNA-CD,
+    memorisation, Sand Atlas descriptors) and/or with real sand (--real: the descriptors and their KS)."""
+    from sandgen.data.folder import manifest_descriptors, read_manifest
+    from sandgen.data.sand_atlas import REFERENCES, load_reference
+    from sandgen.geometry.stats import compare_descriptors
 
-    for d in (generated, reference, *([heldout] if heldout else [])):
+    if reference is None and real is None:
+        fail("give a REFERENCE grain folder, --real ottawa, or both")
+    if real is not None and real not in REFERENCES:
+        fail(f"unknown real sand {real!r}: one of {', '.join(REFERENCES)}")
+    if card is not None and reference is None:
+        fail("--card records a comparison with a REFERENCE grain folder")
+    for d in (generated, *([reference] if reference else []), *([heldout] if heldout else [])):
         if not (d / "manifest.csv").is_file():
             fail(f"{d} is not a grain folder (no manifest.csv)")
     if grains < 2 or points < 1:
         fail("--grains must be at least 2 and --points at least 1")
-    try:
-        res = compare_folders(generated, reference, n_grains=grains, n_points=points, seed=seed, heldout=heldout, plots=plots)
-    except (ValueError, FileNotFoundError) as exc:
-        fail(str(exc))
+    res: dict = {"generated_dir": str(generated)}
+    if reference is not None:
+        from sandgen.model.evaluation import compare_folders
+
+        try:
+            res = compare_folders(generated, reference, n_grains=grains, n_points=points, seed=seed, heldout=heldout, plots=plots)
+        except (ValueError, FileNotFoundError) as exc:
+            fail(str(exc))
+    if real is not None:
+        _, rows = read_manifest(generated)
+        gen = manifest_descriptors(rows)
+        if not gen:
+            fail(f"{generated} has no Sand Atlas descriptor columns (a folder written before they were measured)")
+        info, atlas = load_reference(real)
+        res["real"] = {"source": info, **compare_descriptors(gen, atlas)}
     if card is not None:
-        from sandgen.data.folder import read_manifest
         from sandgen.model.card import read_card, update_card
 
         if not read_card(card):
@@ -170,8 +190,21 @@ def compare_cmd(
             "generation": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
             "reference": {"dir": str(reference), "count": res["reference"]["count"]},
             **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "chance",
-                                   "ks", "point_cloud", "memorisation")}})
-    emit(res, as_json, _compare_text(res))
+                                   "ks", "point_cloud", "memorisation", *(["descriptors"] if "descriptors" in res else []))}})
+    text = [_compare_text(res)] if reference is not None else []
+    if real is not None:
+        text.append(descriptor_table(res["real"], f"real sand: {res['real']['source']['title']}"))
+    emit(res, as_json, "\n".join(text))
+
+
+def descriptor_table(cmp: dict, reference_label: str) -> str:
+    """The Sand Atlas descriptor lines of a compare_descriptors result."""
+    lines = [f"descriptors against {reference_label}", f"{'median':<12}{'reference':>12}{'generated':>12}{'gap':>10}{'KS':>8}{'KS 0.1%':>9}"]
+    for k, gap in cmp["median_diff"].items():
+        ks = cmp["ks"][k]
+        lines.append(f"{k:<12}{cmp['reference'][f'{k}_median']:>12.3f}{cmp['generated'][f'{k}_median']:>12.3f}{gap:>+10.3f}"
+                     f"{ks['statistic']:>8.3f}{ks['critical_0.1%']:>9.3f}")
+    return "\n".join(lines)
 
 
 def _compare_text(res: dict) -> str:
@@ -184,6 +217,8 @@ def _compare_text(res: dict) -> str:
     g = res["generated"]["size"]
     lines.append(f"outside the reference D range: {g['out_of_range']} ({g['out_of_range_pct']:.2f} %)")
     lines.append("KS: " + ", ".join(f"{k} {v['statistic']:.3f}" for k, v in res["ks"].items()))
+    if "descriptors" in res:
+        lines.append(descriptor_table(res["descriptors"], "the reference grains"))
     pc = res["point_cloud"]
     lines.append(f"MMD-CD {pc['mmd_cd']:.3e} mm^2, COV-CD {100 * pc['cov_cd']:.1f} %, 1-NNA-CD {100 * pc['nna_cd']:.1f} %")
     mem = res["memorisation"]

@@ -39,6 +39,33 @@ def test_compare_rejects_a_folder_that_is_not_one(grain_folder, tmp_path):
     assert res.exit_code == 2 and "not a grain folder" in res.output
 
 
+def test_compare_with_real_sand(grain_folder):
+    import numpy as np
+
+    from sandgen.data.folder import manifest_descriptors, read_manifest
+    from sandgen.data.sand_atlas import load_reference
+    from sandgen.geometry.stats import compare_descriptors
+
+    res = runner.invoke(app, ["compare", str(grain_folder), "--real", "ottawa", "--json"])
+    assert res.exit_code == 0, res.output
+    doc = json.loads(res.stdout)["real"]
+    info, atlas = load_reference("ottawa")
+    want = compare_descriptors(manifest_descriptors(read_manifest(grain_folder)[1]), atlas)
+    assert doc["source"]["count"] == info["count"] == 3366 and "CC BY 4.0" in doc["source"]["licence"]
+    assert {k: v["statistic"] for k, v in doc["ks"].items()} == pytest.approx({k: v["statistic"] for k, v in want["ks"].items()})
+    assert doc["median_diff"] == pytest.approx(want["median_diff"]) and set(doc["ks"]) == {"flatness", "elongation", "sphericity", "convexity"}
+    assert doc["source"]["count"] == len(atlas["convexity"])
+    assert np.median(atlas["convexity"]) == pytest.approx(0.940, abs=5e-4)
+    assert doc["generated"]["convexity_median"] == pytest.approx(want["generated"]["convexity_median"])
+    text = runner.invoke(app, ["compare", str(grain_folder), str(grain_folder), "--real", "ottawa",
+                               "--grains", "8", "--points", "16"])
+    assert text.exit_code == 0, text.output
+    assert "descriptors against the reference grains" in text.stdout and "real sand: Ottawa sand 7.3" in text.stdout
+    assert runner.invoke(app, ["compare", str(grain_folder)]).exit_code == 2
+    bad = runner.invoke(app, ["compare", str(grain_folder), "--real", "mars"])
+    assert bad.exit_code == 2 and "unknown real sand" in bad.output
+
+
 def test_generation_metrics_on_known_sets():
     torch.manual_seed(0)
     ref = torch.randn(6, 20, 3)

@@ -146,8 +146,14 @@ def compare_grains(gen_manifest: list[dict], gen_meshes: list, ref_manifest: lis
     """
     if not gen_manifest or not ref_manifest:
         raise ValueError("both grain sets must hold grains")
+    from sandgen.data.folder import manifest_descriptors
+    from sandgen.geometry.stats import compare_descriptors
+
     out = table_stats(gen_manifest, ref_manifest)
     out["ks"] = ks_statistics(gen_manifest, ref_manifest)
+    gen_d, ref_d = manifest_descriptors(gen_manifest), manifest_descriptors(ref_manifest)
+    if set(gen_d) & set(ref_d):  # folders written before the descriptors were measured have none
+        out["descriptors"] = compare_descriptors(gen_d, ref_d)
     rng = np.random.default_rng(seed)
     gen_c = subsample_clouds(gen_meshes, n_grains, n_points, rng)
     ref_c = subsample_clouds(ref_meshes, n_grains, n_points, rng)
