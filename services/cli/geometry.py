@@ -35,19 +35,24 @@ def synth(
     n: int = typer.Option(1542, "--n", min=1, help="Number of grains."),
     seed: int = typer.Option(0, "--seed", min=0, help="Random seed (same seed, same grains)."),
     out: Path = typer.Option(..., "--out", help="Output grain folder."),
+    calibration: str = typer.Option("joint", "--calibration", help="Shape calibration: joint (paper table and real sand) or paper (the table alone)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Write N synthetic F50-like grains (600 vertices each, PLY in mm) and their manifest."""
     from sandgen.data.folder import manifest_descriptors, write_grain_folder
-    from sandgen.data.synth import params_meta, synth_grains
+    from sandgen.data.synth import CALIBRATIONS, params_meta, synth_grains
     from sandgen.geometry.metrics import batch_metrics
     from sandgen.geometry.stats import summary
 
-    verts, faces = synth_grains(n, seed)
+    if calibration not in CALIBRATIONS:
+        fail(f"unknown calibration {calibration!r}: one of {', '.join(CALIBRATIONS)}")
+    shape = CALIBRATIONS[calibration]
+    verts, faces = synth_grains(n, seed, shape)
     meshes = [(v, faces) for v in verts]
     metrics = batch_metrics(meshes)
     names = [f"grain_{i:05d}" for i in range(n)]
-    meta = {"kind": "synthetic", "generator": "sandgen.data.synth", "seed": seed, **params_meta()}
+    meta = {"kind": "synthetic", "generator": "sandgen.data.synth", "seed": seed, "calibration": calibration,
+            **params_meta(shape)}
     try:
         write_grain_folder(out, names, meshes, meta, metrics=metrics, progress=progress_enabled())
     except OSError as exc:

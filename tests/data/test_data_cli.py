@@ -37,6 +37,22 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     assert (out / "grains" / "grain_00007.ply").read_bytes() == (again / "grains" / "grain_00007.ply").read_bytes()
 
 
+def test_synth_calibrations(tmp_path):
+    from sandgen.data.synth import CALIBRATIONS, ShapeParams
+
+    assert CALIBRATIONS["joint"] == ShapeParams()
+    # "paper" is the fit to the paper's table alone: the parameters the earlier stand-in was drawn with
+    assert (CALIBRATIONS["paper"].rough, CALIBRATIONS["paper"].elong_mean) == (0.19865, 0.9131)
+    for name in CALIBRATIONS:
+        made = _json(runner.invoke(app, ["synth", "--n", "40", "--seed", "0", "--calibration", name,
+                                         "--out", str(tmp_path / name), "--json"]))
+        meta = read_grain_folder(tmp_path / name).meta
+        assert meta["calibration"] == name and meta["shape_params"]["rough"] == CALIBRATIONS[name].rough
+        assert made["descriptors"]["convexity_median"] < 0.9 if name == "paper" else made["descriptors"]["convexity_median"] > 0.92
+    bad = runner.invoke(app, ["synth", "--n", "2", "--calibration", "nope", "--out", str(tmp_path / "x")])
+    assert bad.exit_code == 2 and "unknown calibration" in bad.output
+
+
 def test_synth_into_a_file_is_a_clear_error(tmp_path):
     (tmp_path / "file").write_text("x")
     result = runner.invoke(app, ["synth", "--n", "2", "--out", str(tmp_path / "file")])

@@ -63,6 +63,16 @@ class ShapeParams:
     l_min: int = 2  # lowest degree of the rough field (degree 2 is itself an ellipsoidal form)
 
 
+#: Named calibrations of the shape model. "joint" (the default) is fitted to the paper's table and
+#: to real Ottawa sand; "paper" is the earlier fit to the paper's C/F/E table alone, the stand-in
+#: the shipped model was trained on.
+CALIBRATIONS = {
+    "joint": ShapeParams(),
+    "paper": ShapeParams(elong_mean=0.9131, elong_conc=12.246, flat_mean=0.6993, flat_conc=12.407, rough=0.19865,
+                         rough_spread=0.25, beta=3.0),
+}
+
+
 @dataclass(frozen=True)
 class SizeParams:
     """Size law: a monotone (PCHIP) inverse CDF of the target diameter D (mm) through quantile knots.
