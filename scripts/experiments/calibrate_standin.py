@@ -6,6 +6,7 @@ against both targets. Prints one JSON line per fit (CPU only; a fit takes severa
 
     python scripts/experiments/calibrate_standin.py --weights 0,0.5,1 --evals 200
     python scripts/experiments/calibrate_standin.py --probe '{"rough": 0.13, "beta": 4}'   # no fit
+    python scripts/experiments/calibrate_standin.py --base paper --probe '{}'            # the earlier fit
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from dataclasses import asdict, replace
 import numpy as np
 
 from sandgen.data.sand_atlas import load_reference
-from sandgen.data.synth import ATLAS_TARGETS, PAPER_KEYS, ShapeParams, fit_shape_params, shape_figures
+from sandgen.data.synth import ATLAS_TARGETS, CALIBRATIONS, PAPER_KEYS, fit_shape_params, shape_figures
 from sandgen.paths import PAPER_TABLES
 
 
@@ -31,12 +32,14 @@ def main() -> None:
     ap.add_argument("--seeds", default="0,1,2,3,4", help="seeds the fits are measured on")
     ap.add_argument("--n", type=int, default=1542, help="grains per objective evaluation (seed 0)")
     ap.add_argument("--probe", action="append", default=[], help="JSON of ShapeParams fields: measure, do not fit")
+    ap.add_argument("--base", default="joint", choices=sorted(CALIBRATIONS), help="calibration the probes and the start change")
     args = ap.parse_args()
     table = json.loads(PAPER_TABLES.read_text())["database"]["shape"]
     _, atlas = load_reference("ottawa")
-    start = replace(ShapeParams(), **json.loads(args.start))
+    base = CALIBRATIONS[args.base]
+    start = replace(base, **json.loads(args.start))
     free = {"free": tuple(args.free.split(","))} if args.free else {}
-    runs = [(None, replace(ShapeParams(), **json.loads(p))) for p in args.probe]
+    runs = [(None, replace(base, **json.loads(p))) for p in args.probe]
     runs = runs or [(float(x), None) for x in args.weights.split(",")]
     for w, params in runs:
         t = time.perf_counter()
