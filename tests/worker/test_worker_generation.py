@@ -54,6 +54,8 @@ def test_batches_store_measured_grains_once(worker_settings):
     for g in grains[:4]:
         m = grain_metrics(*decode_mesh(g.mesh))
         np.testing.assert_allclose([m["D"], m["C"], m["F"], m["E"]], [g.d, g.c, g.f, g.e], atol=1e-5)
+        np.testing.assert_allclose([m[k] for k in ("flatness", "elongation", "sphericity", "convexity")],
+                                   [g.flatness, g.elongation, g.sphericity, g.convexity], atol=1e-5)
         assert g.model_version == "tiny" and g.n_vertices == m["n_vertices"]
     with session_scope(worker_settings) as s:
         job = s.get(Job, job_id)
