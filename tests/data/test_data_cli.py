@@ -6,7 +6,7 @@ import trimesh
 from typer.testing import CliRunner
 
 from services.cli.main import app
-from sandgen.data.folder import read_grain_folder
+from sandgen.data.folder import manifest_descriptors, read_grain_folder
 from sandgen.geometry.stats import summary
 
 runner = CliRunner()
@@ -24,8 +24,9 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     folder = read_grain_folder(out)
     assert folder.meta["count"] == 30 and folder.meta["seed"] == 2
     arrays = {k: [r[k] for r in folder.manifest] for k in "DCFE"}
-    assert stats == summary(arrays["D"], arrays["C"], arrays["F"], arrays["E"])
-    assert made["size"] == stats["size"] and made["shape"] == stats["shape"]
+    assert stats == summary(arrays["D"], arrays["C"], arrays["F"], arrays["E"], descriptors=manifest_descriptors(folder.manifest))
+    assert made["size"] == stats["size"] and made["shape"] == stats["shape"] and made["descriptors"] == stats["descriptors"]
+    assert set(stats["descriptors"]) >= {"flatness_median", "elongation_median", "sphericity_median", "convexity_median"}
     ranged = _json(runner.invoke(app, ["stats", str(out), "--json", "--d-min", "0.1", "--d-max", "0.3"]))
     d = np.array(arrays["D"])
     assert ranged["size"]["out_of_range"] == int(np.sum((d < 0.1) | (d > 0.3)))
@@ -34,6 +35,22 @@ def test_synth_then_stats_equals_the_stats_module(tmp_path):
     _json(runner.invoke(app, ["synth", "--n", "30", "--seed", "2", "--out", str(again), "--json"]))
     assert (out / "manifest.csv").read_bytes() == (again / "manifest.csv").read_bytes()
     assert (out / "grains" / "grain_00007.ply").read_bytes() == (again / "grains" / "grain_00007.ply").read_bytes()
+
+
+def test_synth_calibrations(tmp_path):
+    from sandgen.data.synth import CALIBRATIONS, ShapeParams
+
+    assert CALIBRATIONS["joint"] == ShapeParams()
+    # "paper" is the fit to the paper's table alone: the parameters the earlier stand-in was drawn with
+    assert (CALIBRATIONS["paper"].rough, CALIBRATIONS["paper"].elong_mean) == (0.19865, 0.9131)
+    for name in CALIBRATIONS:
+        made = _json(runner.invoke(app, ["synth", "--n", "40", "--seed", "0", "--calibration", name,
+                                         "--out", str(tmp_path / name), "--json"]))
+        meta = read_grain_folder(tmp_path / name).meta
+        assert meta["calibration"] == name and meta["shape_params"]["rough"] == CALIBRATIONS[name].rough
+        assert made["descriptors"]["convexity_median"] < 0.9 if name == "paper" else made["descriptors"]["convexity_median"] > 0.92
+    bad = runner.invoke(app, ["synth", "--n", "2", "--calibration", "nope", "--out", str(tmp_path / "x")])
+    assert bad.exit_code == 2 and "unknown calibration" in bad.output
 
 
 def test_synth_into_a_file_is_a_clear_error(tmp_path):
