@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from services.cli.util import emit, fail, progress_enabled
+from services.cli.util import emit, fail, need, progress_enabled
 
 RANGE_A = (0.1225, 0.14)
 # Solid fraction the bench sizes its containers by: measured in 1.4 mm cylinders filled to 0.6-0.7 mm
@@ -73,6 +73,7 @@ def assemble(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Pour grains of a targeted size and shape into a cylinder (Blender) and write the bundle zip."""
+    need("deposition", "assemble")
     from sandgen.assembly.deposition import Container, DepositionError, PourParams
     from sandgen.assembly.pipeline import build_assembly
     from sandgen.assembly.selection import Filters, reference_pool
@@ -135,6 +136,7 @@ def bench_assembly(
     measured solid fraction) / mean grain volume of the selection is the asked count; the report
     gives the height, the selection's expected count and the grains poured.
     """
+    need("deposition", "bench assembly")
     import math
     import os
     import resource

@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from services.cli.util import emit, fail, progress_enabled
+from services.cli.util import emit, fail, need, progress_enabled
 
 train_app = typer.Typer(help="Train the autoencoder, then the diffusion model, into a model directory.", no_args_is_help=True)
 
@@ -28,6 +28,7 @@ def train_autoencoder_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Train the point-cloud autoencoder (Chamfer loss) and write autoencoder.pt, node2vec.npy, model.json."""
+    need("torch", "training")
     from sandgen.model.presets import PRESETS
     from services.trainer.autoencoder import train_autoencoder
 
@@ -60,6 +61,7 @@ def train_diffusion_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Train the latent denoiser (improved DDPM, hybrid loss, EMA) and write denoiser.pt and model.json."""
+    need("torch", "training")
     from sandgen.model.presets import PRESETS
     from services.trainer.diffusion import train_diffusion
 
@@ -78,6 +80,7 @@ def export_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Export the decoder and the denoiser to ONNX (opset 17, dynamic batch)."""
+    need("torch", "export")
     from services.trainer.export import export_model
 
     try:
@@ -116,6 +119,8 @@ def generate_cmd(
         fail("--steps must be in 1..1000")
     if backend not in ("onnx", "torch"):
         fail(f"unknown backend {backend!r}: onnx or torch")
+    if backend == "torch":
+        need("torch", "--backend torch")
     try:
         smp = load_sampler(model, backend=backend, threads=threads)
     except (FileNotFoundError, ValueError) as exc:
@@ -148,6 +153,7 @@ def compare_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Compare generated grains with reference grains: the paper's tables, KS, MMD/COV/1-NNA-CD, memorisation."""
+    need("torch", "compare")
     from sandgen.model.evaluation import compare_folders
 
     for d in (generated, reference, *([heldout] if heldout else [])):
@@ -221,6 +227,7 @@ def bench_sampling_cmd(
 ) -> None:
     """Per-grain sampling cost: the paper's method (torch U-Net, ancestral 1,000 steps) against the
     default (onnxruntime, K steps), side by side in this run, and quality against K."""
+    need("torch", "bench sampling")
     from sandgen.runtime.bench import bench_sampling
 
     try:

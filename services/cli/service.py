@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from services.cli.util import emit, fail
+from services.cli.util import emit, fail, need
 
 
 def register(app: typer.Typer, bench: typer.Typer) -> None:
@@ -24,6 +24,8 @@ def serve(
     from services.api.server import serve as run
 
     settings = Settings()
+    if not settings.embedded or not settings.catalog_url.startswith("sqlite"):
+        need("service", "service mode (DATABASE_URL or CELERY_BROKER_URL)")
     if bool(settings.database_url) != bool(settings.celery_broker_url):
         typer.echo("note: only one of DATABASE_URL / CELERY_BROKER_URL is set; "
                    + ("jobs run in the embedded worker" if settings.embedded else "the catalog is the SQLite file"),
@@ -51,6 +53,7 @@ def worker(
     loglevel: str = typer.Option("INFO", help="Celery log level."),
 ) -> None:
     """Start a Celery worker (needs CELERY_BROKER_URL and DATABASE_URL)."""
+    need("service", "worker")
     from sandgen.config import Settings
 
     settings = Settings()
@@ -77,6 +80,7 @@ def bench_catalog(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Insert rate and GET /grains, GET /stats latency over a synthetic catalog on PostgreSQL."""
+    need("service", "bench catalog")
     from services.api.bench import run_catalog_bench
 
     try:

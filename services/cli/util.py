@@ -24,5 +24,15 @@ def fail(message: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+def need(extra: str, feature: str) -> None:
+    """Stop with the pip command to run when `feature` needs an extra that is not installed."""
+    from sandgen.extras import MissingExtra, require
+
+    try:
+        require(extra, feature)
+    except MissingExtra as exc:
+        fail(str(exc))
+
+
 def progress_enabled() -> bool:
     return sys.stderr.isatty()

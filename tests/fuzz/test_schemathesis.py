@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import collections
 import json
+from pathlib import Path
 
 import pytest
 import schemathesis
@@ -21,7 +22,6 @@ from schemathesis.specs.openapi.checks import positive_data_acceptance
 from sandgen.catalog.db import session_scope, upgrade
 from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres, seed_catalog
 from sandgen.config import Settings
-from sandgen.paths import REPO_ROOT
 from sandgen.security.keystore import create_key
 from sandgen.security.reliability import record
 from sandgen.security.testing import RedisServer
@@ -66,7 +66,7 @@ def api_schema(served):
 
 def _operations() -> list[tuple[str, str]]:
     """(path, method) of every operation of the committed document (a test keeps it equal to the served one)."""
-    doc = json.loads((REPO_ROOT / "openapi.json").read_text())
+    doc = json.loads((Path(__file__).resolve().parents[2] / "openapi.json").read_text())
     return [(path, method) for path, ops in doc["paths"].items() for method in ops]
 
 

@@ -98,10 +98,11 @@ def oracle(diffusion, mu, s):
     """The exact noise prediction for data x0 ~ N(mu, s^2): E[eps | x_t]."""
 
     def denoise(x, t):
-        ac = torch.from_numpy(diffusion.alphas_cumprod[t.numpy()]).float()[:, None]
-        a, b = ac.sqrt(), (1 - ac).sqrt()
+        assert isinstance(x, np.ndarray) and x.dtype == np.float32 and t.dtype == np.int64
+        ac = diffusion.alphas_cumprod[t].astype(np.float32)[:, None]
+        a, b = np.sqrt(ac), np.sqrt(1 - ac)
         eps = b * (x - a * mu) / (a * a * s * s + b * b)
-        return eps, torch.zeros_like(x)
+        return eps.astype(np.float32), np.zeros_like(x)
 
     return denoise
 
@@ -123,7 +124,7 @@ def test_samplers_draw_all_noise_from_the_generator(diffusion):
         a = fn(den, diffusion, (5, 4), np.random.default_rng(7), steps=20)
         b = fn(den, diffusion, (5, 4), np.random.default_rng(7), steps=20)
         c = fn(den, diffusion, (5, 4), np.random.default_rng(8), steps=20)
-        assert torch.equal(a, b) and not torch.allclose(a, c)
+        assert a.dtype == np.float32 and np.array_equal(a, b) and not np.allclose(a, c)
     with pytest.raises(ValueError):
         samplers.get_sampler("euler")
 
@@ -144,10 +145,23 @@ def test_sampling_keeps_the_variance_between_its_bounds_whatever_v(diffusion):
     torch.testing.assert_close(held[2], free[2])
 
 
+def test_the_reverse_step_is_the_same_on_numpy_arrays_and_torch_tensors(diffusion):
+    spaced = respace(diffusion, 50)
+    rng = np.random.default_rng(3)
+    x, eps, v = (rng.standard_normal((4, 5)).astype(np.float32) for _ in range(3))
+    t = np.array([0, 1, 25, 49])
+    a = spaced.p_mean_variance(eps, 3 * v, x, t, clamp_variance=True)
+    b = spaced.p_mean_variance(*(torch.from_numpy(z) for z in (eps, 3 * v, x, t)), clamp_variance=True)
+    for key in ("mean", "log_variance", "pred_x0"):
+        assert isinstance(a[key], np.ndarray) and a[key].dtype == np.float32 and a[key].shape == (4, 5)
+        np.testing.assert_allclose(a[key], b[key].numpy(), rtol=1e-6, atol=1e-6)
+    np.testing.assert_array_equal(spaced.model_timesteps(t), spaced.model_timesteps(torch.from_numpy(t)).numpy())
+
+
 def test_respaced_sampling_stays_bounded_under_a_stray_variance_output(diffusion):
     def stray(x, t):
         eps, _ = oracle(diffusion, 0.0, 1.0)(x, t)
-        return eps, torch.full_like(x, 8.0)  # far outside [-1, 1]
+        return eps, np.full_like(x, 8.0)  # far outside [-1, 1]
 
     x = samplers.respaced(stray, diffusion, (500, 2), np.random.default_rng(0), steps=50)
     assert float(x.std()) < 2.0

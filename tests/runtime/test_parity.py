@@ -17,15 +17,15 @@ def backends(tiny_model_dir):
 def test_denoiser_and_decoder_agree(backends):
     onnx_s, torch_s = backends
     rng = np.random.default_rng(0)
-    x = torch.from_numpy(rng.standard_normal((7, 784)).astype(np.float32))
-    t = torch.from_numpy(rng.integers(0, 1000, 7))
+    x = rng.standard_normal((7, 784)).astype(np.float32)
+    t = rng.integers(0, 1000, 7)
     for a, b in zip(onnx_s.denoise(x, t), torch_s.denoise(x, t)):
-        assert a.shape == (7, 784)
-        assert float((a - b).abs().max()) < 1e-4
-    z = torch.from_numpy(np.abs(rng.standard_normal((5, 784))).astype(np.float32))
+        assert a.shape == (7, 784) and a.dtype == b.dtype == np.float32
+        assert float(np.abs(a - b).max()) < 1e-4
+    z = np.abs(rng.standard_normal((5, 784))).astype(np.float32)
     pa, pb = onnx_s.decode(z), torch_s.decode(z)
     assert pa.shape == (5, 600, 3)
-    assert float((pa - pb).abs().max()) < 1e-4
+    assert float(np.abs(pa - pb).max()) < 1e-4
 
 
 @pytest.mark.parametrize("sampler", ["ddim", "respaced"])

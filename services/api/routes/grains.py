@@ -12,6 +12,7 @@ from fastapi.responses import JSONResponse
 
 from sandgen.catalog import queries
 from sandgen.catalog.queries import MAX_PAGE, FilterError
+from sandgen.extras import MissingExtra, require
 from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
 from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
@@ -50,6 +51,11 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
         model_dir = settings.resolve_model(body.model)
     except ValueError as exc:
         raise unprocessable("model", str(exc), "body") from None
+    if settings.embedded and (body.backend or settings.sandgen_backend) == "torch":  # the worker is this machine
+        try:
+            require("torch", "the torch backend")
+        except MissingExtra as exc:
+            raise unprocessable("backend", str(exc), "body") from None
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
     job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)

@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sandgen.extras import MissingExtra, require
+
 
 class DepositionError(RuntimeError):
     """A failed, exploded or timed-out pour, or an assembly that fails its checks; str() is the reason."""
@@ -188,6 +190,10 @@ def run_pour(meshes: list[tuple[np.ndarray, np.ndarray]], volumes: np.ndarray, c
     -------
     PourResult. Raises DepositionError (reason) on a failed, exploded or timed-out pour or a crash.
     """
+    try:
+        require("deposition", "pouring an assembly")
+    except MissingExtra as exc:
+        raise DepositionError(str(exc)) from None
     scene = scene_params(container, median_d, expected, params)
     with tempfile.TemporaryDirectory(prefix="sandgen-pour-") as tmp:
         src, dst = Path(tmp) / "in.npz", Path(tmp) / "out.npz"

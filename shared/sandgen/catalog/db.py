@@ -12,9 +12,7 @@ from sqlalchemy.engine import Engine
 from sqlalchemy.orm import Session, sessionmaker
 
 from sandgen.config import Settings
-from sandgen.paths import REPO_ROOT
-
-MIGRATIONS_DIR = REPO_ROOT / "migrations"
+from sandgen.paths import MIGRATIONS_DIR
 
 
 def _sqlite_pragmas(dbapi_conn, _record) -> None:
@@ -66,7 +64,7 @@ def session_scope(settings: Settings) -> Iterator[Session]:
 
 
 def alembic_config(url: str):
-    """Alembic configuration for the repository's migrations/ on a given URL."""
+    """Alembic configuration for the shipped migrations (sandgen.paths.MIGRATIONS_DIR) on a given URL."""
     from alembic.config import Config
 
     cfg = Config()
@@ -84,7 +82,7 @@ def upgrade(url: str, revision: str = "head") -> None:
 
 @lru_cache(maxsize=1)
 def head_revision() -> str:
-    """The newest revision of migrations/ (read once per process)."""
+    """The newest revision of the shipped migrations (read once per process)."""
     from alembic.script import ScriptDirectory
 
     return ScriptDirectory.from_config(alembic_config("sqlite://")).get_current_head()

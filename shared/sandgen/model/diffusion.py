@@ -5,14 +5,19 @@ builds a new process over a subset of the timesteps, whose `timestep_map` transl
 back to the timesteps the network was trained on. Samplers are plain functions (samplers.py).
 
 Shapes: x is (B, ...) (the latents are (B, 784)); t is (B,) int64 in 0..num_timesteps-1.
+Sampling runs on numpy arrays (so the onnxruntime path needs no torch), training on torch tensors:
+the process's methods take either, and answer in the type of x.
 """
 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
+
+if TYPE_CHECKING:
+    import torch
 
 VLB_WEIGHT = 0.001  # lambda of L_hybrid = L_simple + lambda * L_vlb
 
@@ -24,13 +29,13 @@ def linear_betas(num_timesteps: int = 1000) -> np.ndarray:
 
 
 def normal_kl(mean1, logvar1, mean2, logvar2) -> torch.Tensor:
-    """KL(N(mean1, e^logvar1) || N(mean2, e^logvar2)) elementwise, in nats."""
-    return 0.5 * (-1.0 + logvar2 - logvar1 + torch.exp(logvar1 - logvar2) + (mean1 - mean2) ** 2 * torch.exp(-logvar2))
+    """KL(N(mean1, e^logvar1) || N(mean2, e^logvar2)) elementwise, in nats (torch tensors)."""
+    return 0.5 * (-1.0 + logvar2 - logvar1 + (logvar1 - logvar2).exp() + (mean1 - mean2) ** 2 * (-logvar2).exp())
 
 
 def gaussian_nll(x, mean, logvar) -> torch.Tensor:
-    """-log N(x; mean, e^logvar) elementwise, in nats (the continuous t = 0 likelihood)."""
-    return 0.5 * (math.log(2.0 * math.pi) + logvar + (x - mean) ** 2 * torch.exp(-logvar))
+    """-log N(x; mean, e^logvar) elementwise, in nats (the continuous t = 0 likelihood; torch tensors)."""
+    return 0.5 * (math.log(2.0 * math.pi) + logvar + (x - mean) ** 2 * (-logvar).exp())
 
 
 def mean_flat(x: torch.Tensor) -> torch.Tensor:
@@ -68,14 +73,19 @@ class GaussianDiffusion:
         self.posterior_mean_coef2 = (1.0 - self.alphas_cumprod_prev) * np.sqrt(alphas) / (1.0 - self.alphas_cumprod)
 
     @staticmethod
-    def _at(arr: np.ndarray, t: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
-        """arr[t] as a (B, 1, ...) tensor broadcastable to x, in x's dtype."""
-        vals = torch.from_numpy(arr[t.cpu().numpy()]).to(dtype=x.dtype, device=x.device)
+    def _at(arr: np.ndarray, t, x):
+        """arr[t] as a (B, 1, ...) array or tensor (the type of x) broadcastable to x, in x's dtype."""
+        if isinstance(x, np.ndarray):
+            vals = arr[np.asarray(t)].astype(x.dtype)
+        else:
+            vals = x.new_tensor(arr[t.cpu().numpy()])
         return vals.reshape(len(t), *([1] * (x.ndim - 1)))
 
-    def model_timesteps(self, t: torch.Tensor) -> torch.Tensor:
-        """(B,) steps of this process -> (B,) int64 timesteps the network was trained on."""
-        return torch.from_numpy(self.timestep_map[t.cpu().numpy()]).to(torch.int64)
+    def model_timesteps(self, t):
+        """(B,) steps of this process -> (B,) int64 timesteps the network was trained on (t's type)."""
+        if isinstance(t, np.ndarray):
+            return self.timestep_map[t].astype(np.int64)
+        return t.new_tensor(self.timestep_map[t.cpu().numpy()]).long()
 
     def q_sample(self, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
         """Sample x_t ~ q(x_t | x_0): (B, ...) -> (B, ...)."""
@@ -84,7 +94,10 @@ class GaussianDiffusion:
     def q_posterior(self, x0: torch.Tensor, xt: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Mean and clipped log variance of q(x_{t-1} | x_t, x_0), each (B, ...)."""
         mean = self._at(self.posterior_mean_coef1, t, xt) * x0 + self._at(self.posterior_mean_coef2, t, xt) * xt
-        return mean, self._at(self.posterior_log_variance_clipped, t, xt).expand_as(xt)
+        log_variance = self._at(self.posterior_log_variance_clipped, t, xt)
+        if isinstance(xt, np.ndarray):
+            return mean, np.broadcast_to(log_variance, xt.shape)
+        return mean, log_variance.expand_as(xt)
 
     def predict_x0(self, xt: torch.Tensor, t: torch.Tensor, eps: torch.Tensor) -> torch.Tensor:
         """x_0 implied by x_t and the predicted noise: (B, ...)."""
@@ -110,7 +123,9 @@ class GaussianDiffusion:
         """
         min_log = self._at(self.posterior_log_variance_clipped, t, xt)
         max_log = self._at(np.log(self.betas), t, xt)
-        frac = ((v.clamp(-1.0, 1.0) if clamp_variance else v) + 1.0) / 2.0
+        if clamp_variance:
+            v = np.clip(v, -1.0, 1.0) if isinstance(v, np.ndarray) else v.clamp(-1.0, 1.0)
+        frac = (v + 1.0) / 2.0
         log_variance = frac * max_log + (1.0 - frac) * min_log
         pred_x0 = self.predict_x0(xt, t, eps)
         mean, _ = self.q_posterior(pred_x0, xt, t)
@@ -126,7 +141,7 @@ class GaussianDiffusion:
         out = self.p_mean_variance(eps, v, xt, t)
         kl = mean_flat(normal_kl(true_mean, true_logvar, out["mean"], out["log_variance"])) / math.log(2.0)
         nll = mean_flat(gaussian_nll(x0, out["mean"], out["log_variance"])) / math.log(2.0)
-        return torch.where(t == 0, nll, kl)
+        return nll.where(t == 0, kl)
 
     def training_losses(self, denoise, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor) -> dict:
         """The hybrid loss L_simple + lambda L_vlb per sample, the mean stopped in the vlb term.

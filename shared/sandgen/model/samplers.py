@@ -1,30 +1,28 @@
-"""Samplers: plain functions of (denoise, diffusion, shape, rng, steps).
+"""Samplers: plain functions of (denoise, diffusion, shape, rng, steps), on numpy arrays.
 
-`denoise(x (B, D) float32 tensor, timesteps (B,) int64 tensor) -> (eps, v)` is the network (any
-backend); `rng` is a numpy Generator, the only source of noise, so every backend draws the same
+`denoise(x (B, D) float32, timesteps (B,) int64) -> (eps, v)` is the network (any backend, numpy in
+and out); `rng` is a numpy Generator, the only source of noise, so every backend draws the same
 numbers. Each returns the (B, D) float32 latents x_0.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import torch
 from tqdm.auto import tqdm
 
 from sandgen.model.diffusion import GaussianDiffusion, respace
 
 
-def _normal(rng: np.random.Generator, shape: tuple[int, ...]) -> torch.Tensor:
-    return torch.from_numpy(rng.standard_normal(shape).astype(np.float32))
+def _normal(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
+    return rng.standard_normal(shape).astype(np.float32)
 
 
-def _call(denoise, diffusion: GaussianDiffusion, x: torch.Tensor, step: int):
-    t = torch.full((len(x),), step, dtype=torch.int64)
+def _call(denoise, diffusion: GaussianDiffusion, x: np.ndarray, step: int):
+    t = np.full((len(x),), step, dtype=np.int64)
     eps, v = denoise(x, diffusion.model_timesteps(t))
     return t, eps, v
 
 
-@torch.no_grad()
 def ancestral(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator, steps=None, progress=False):
     """Ancestral sampling with the learned variance over every step of `diffusion` (the paper's, T = 1000).
 
@@ -36,17 +34,15 @@ def ancestral(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Gener
         out = diffusion.p_mean_variance(eps, v, x, t, clamp_variance=True)
         x = out["mean"]
         if step > 0:
-            x = x + torch.exp(0.5 * out["log_variance"]) * _normal(rng, tuple(shape))
+            x = x + np.exp(0.5 * out["log_variance"]) * _normal(rng, tuple(shape))
     return x
 
 
-@torch.no_grad()
 def respaced(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator, steps=100, progress=False):
     """Ancestral sampling with the learned variance on the process respaced to `steps` steps."""
     return ancestral(denoise, respace(diffusion, int(steps)), shape, rng, progress=progress)
 
 
-@torch.no_grad()
 def ddim(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator, steps=50, progress=False):
     """Deterministic DDIM (eta = 0) over `steps` respaced steps; only x_T is drawn from `rng`."""
     spaced = respace(diffusion, int(steps))
@@ -55,7 +51,7 @@ def ddim(denoise, diffusion: GaussianDiffusion, shape, rng: np.random.Generator,
         t, eps, _ = _call(denoise, spaced, x, step)
         x0 = spaced.predict_x0(x, t, eps)
         ac_prev = float(spaced.alphas_cumprod_prev[step])
-        x = np.sqrt(ac_prev) * x0 + np.sqrt(1.0 - ac_prev) * eps
+        x = np.float32(np.sqrt(ac_prev)) * x0 + np.float32(np.sqrt(1.0 - ac_prev)) * eps
     return x
 
 

@@ -1,44 +1,94 @@
 """The Sampler: latents by diffusion, decoded to points in mm, with onnxruntime or torch.
 
 All noise comes from one numpy Generator seeded by `seed`, so both backends give the same grains
-up to float error. Each backend supplies two functions over torch tensors:
-denoise(x (B, 784), t (B,) int64) -> (eps, v) and decode(z (B, 784)) -> (B, n, 3) model units.
+up to float error. Each backend supplies two functions over numpy arrays:
+denoise(x (B, 784) float32, t (B,) int64) -> (eps, v) and decode(z (B, 784)) -> (B, n, 3) model units.
+The onnx backend needs no torch (the base install); the torch backend needs the `torch` extra.
 """
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
-import torch
 from tqdm.auto import tqdm
 
-from sandgen.model.card import read_card
+from sandgen.extras import require
+from sandgen.model.card import CARD
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
 from sandgen.paths import DEFAULT_MODEL_DIR
 
 BACKENDS = ("onnx", "torch")
+#: Files each backend reads besides model.json and the card's latent_mean.
+BACKEND_FILES = {"onnx": ("denoiser.onnx", "decoder.onnx"), "torch": ("autoencoder.pt", "denoiser.pt", "node2vec.npy")}
+CARD_KEYS = ("scale_mm", "latent_mean", "latent_std", "denoiser", "n_points", "diffusion")
+
+
+class ModelError(ValueError):
+    """A model file that is there but unreadable; the message names the file."""
+
+
+def read_model_card(model_dir: Path, backend: str) -> dict:
+    """The card of a model directory checked for `backend`: every file it needs is there.
+
+    Raises FileNotFoundError naming the directory and what is missing, ModelError for an unreadable card.
+    """
+    if not model_dir.is_dir():
+        raise FileNotFoundError(f"no model directory at {model_dir} (set SANDGEN_MODEL_DIR or --model)")
+    try:
+        card = json.loads((model_dir / CARD).read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{model_dir} is not a model directory: no {CARD}") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ModelError(f"{model_dir / CARD} is unreadable: {exc}") from None
+    if not isinstance(card, dict):
+        raise ModelError(f"{model_dir / CARD} is not a model card (a JSON object)")
+    lacking = [k for k in CARD_KEYS if k not in card]
+    if lacking:
+        raise FileNotFoundError(f"{model_dir} is not a trained model directory ({CARD} lacks {', '.join(lacking)})")
+    files = [str(card["latent_mean"]), *BACKEND_FILES[backend]]
+    absent = [f for f in files if not (model_dir / f).is_file()]
+    if absent:
+        raise FileNotFoundError(f"model {model_dir} lacks {', '.join(absent)} (needed by the {backend} backend)")
+    return card
+
+
+def _load_npy(path: Path) -> np.ndarray:
+    try:
+        return np.load(path)
+    except (OSError, ValueError) as exc:
+        raise ModelError(f"{path} is unreadable: {exc}") from None
 
 
 def _torch_backend(model_dir: Path, card: dict, threads: int | None):
+    require("torch", "the torch backend")
+    import torch
+
     from sandgen.model.autoencoder import PointAutoencoder
     from sandgen.model.card import load_weights
     from sandgen.model.denoisers import build_denoiser
 
     if threads:
         torch.set_num_threads(threads)
-    feats_dims = np.load(model_dir / "node2vec.npy").shape[1]
-    ae = load_weights(PointAutoencoder(n_points=card["n_points"], in_channels=3 + feats_dims), model_dir / "autoencoder.pt")
-    net = load_weights(build_denoiser(card["denoiser"]), model_dir / "denoiser.pt")
+    feats_dims = _load_npy(model_dir / "node2vec.npy").shape[1]
+    try:
+        ae = load_weights(PointAutoencoder(n_points=card["n_points"], in_channels=3 + feats_dims), model_dir / "autoencoder.pt")
+        net = load_weights(build_denoiser(card["denoiser"]), model_dir / "denoiser.pt")
+    except FileNotFoundError:
+        raise
+    except Exception as exc:  # torch.load and load_state_dict raise several types for a bad file
+        raise ModelError(f"the torch weights in {model_dir} are unreadable: {exc}") from None
 
     @torch.no_grad()
     def denoise(x, t):
-        return net(x, t)
+        eps, v = net(torch.from_numpy(x), torch.from_numpy(t))
+        return eps.numpy(), v.numpy()
 
     @torch.no_grad()
     def decode(z):
-        return ae.decode(z)
+        return ae.decode(torch.from_numpy(z)).numpy()
 
     return denoise, decode
 
@@ -50,15 +100,21 @@ def _onnx_backend(model_dir: Path, card: dict, threads: int | None):
     if threads:
         opts.intra_op_num_threads = threads
         opts.inter_op_num_threads = 1
-    den = ort.InferenceSession(str(model_dir / "denoiser.onnx"), opts, providers=["CPUExecutionProvider"])
-    dec = ort.InferenceSession(str(model_dir / "decoder.onnx"), opts, providers=["CPUExecutionProvider"])
+
+    def session(name: str):
+        try:
+            return ort.InferenceSession(str(model_dir / name), opts, providers=["CPUExecutionProvider"])
+        except Exception as exc:  # onnxruntime raises its own exception types for unreadable files
+            raise ModelError(f"{model_dir / name} is not a readable ONNX model: {exc}") from None
+
+    den, dec = session("denoiser.onnx"), session("decoder.onnx")
 
     def denoise(x, t):
-        eps, v = den.run(["eps", "v"], {"x": x.numpy().astype(np.float32), "t": t.numpy().astype(np.int64)})
-        return torch.from_numpy(eps), torch.from_numpy(v)
+        eps, v = den.run(["eps", "v"], {"x": x.astype(np.float32, copy=False), "t": t.astype(np.int64, copy=False)})
+        return eps, v
 
     def decode(z):
-        return torch.from_numpy(dec.run(["points"], {"latent": z.numpy().astype(np.float32)})[0])
+        return dec.run(["points"], {"latent": z.astype(np.float32, copy=False)})[0]
 
     return denoise, decode
 
@@ -76,15 +132,11 @@ class Sampler:
         if backend not in BACKENDS:
             raise ValueError(f"unknown backend {backend!r}: one of {', '.join(BACKENDS)}")
         self.model_dir = Path(model_dir)
-        self.card = read_card(self.model_dir)
-        needed = ["scale_mm", "latent_mean", "latent_std", "denoiser", "n_points"]
-        missing = [k for k in needed if k not in self.card]
-        if missing:
-            raise FileNotFoundError(f"{self.model_dir} is not a trained model directory (model.json lacks {missing})")
+        self.card = read_model_card(self.model_dir, backend)
         self.backend = backend
         self.model_version = self.card.get("version", "unknown")
         self.diffusion = GaussianDiffusion(linear_betas(self.card["diffusion"]["timesteps"]))
-        self.latent_mean = np.load(self.model_dir / self.card["latent_mean"]).astype(np.float32)
+        self.latent_mean = _load_npy(self.model_dir / self.card["latent_mean"]).astype(np.float32)
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
@@ -101,7 +153,7 @@ class Sampler:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
                 x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps)
-                out.append(x0.numpy() * self.card["latent_std"] + self.latent_mean)
+                out.append(x0 * np.float32(self.card["latent_std"]) + self.latent_mean)
                 bar.update(b)
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
 
@@ -111,7 +163,7 @@ class Sampler:
         Model units times scale_mm, times the decoder size calibration `size_correction` of the
         card (1 / the median D ratio of the decoder's reconstructions of the training grains).
         """
-        parts = [self.decode(torch.from_numpy(latents[i : i + batch_size])).numpy() for i in range(0, len(latents), batch_size)]
+        parts = [self.decode(latents[i : i + batch_size]) for i in range(0, len(latents), batch_size)]
         pts = np.concatenate(parts) if parts else np.zeros((0, self.card["n_points"], 3), np.float32)
         return (pts * (self.card["scale_mm"] * self.card.get("size_correction", 1.0))).astype(np.float32)
 

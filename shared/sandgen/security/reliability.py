@@ -14,14 +14,12 @@ import os
 import time
 from pathlib import Path
 
-from sandgen.paths import REPO_ROOT
-
 KINDS = ("fault", "schemathesis", "bad_input")
 
 
 def records_dir() -> Path:
-    """Folder of the records (`SANDGEN_RELIABILITY_DIR`, default out/reliability under the repository)."""
-    return Path(os.environ.get("SANDGEN_RELIABILITY_DIR") or REPO_ROOT / "out" / "reliability")
+    """Folder of the records (`SANDGEN_RELIABILITY_DIR`, default out/reliability under the working directory)."""
+    return Path(os.environ.get("SANDGEN_RELIABILITY_DIR") or Path("out") / "reliability")
 
 
 def record(kind: str, **fields) -> None:
