@@ -1,14 +1,14 @@
-# One environment (.venv, Python 3.11, numpy < 2 for bpy and pecanpy) holds everything.
+# One environment (.venv, Python 3.11, numpy < 2 for bpy and pecanpy) holds everything: every extra and the tests.
 PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install demo test faults openapi clean
+.PHONY: install demo test faults openapi wheel sizes clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install -q -c constraints.txt -e '.[test,deposition]'
+	$(BIN)/python -m pip install -q -c constraints.txt -e '.[torch,service,deposition,test]'
 	$(BIN)/python -m pip install -q -e clients/python
 	touch $(STAMP)
 
@@ -32,5 +32,13 @@ faults: install
 openapi: install
 	$(BIN)/python -m services.api.openapi_dump openapi.json
 
+## The sdist and the wheel (shipped model, migrations and reference data inside) in dist/.
+wheel: install
+	$(BIN)/python -m build --no-isolation --outdir dist .
+
+## Size and install time of a fresh environment of each extra (README figures).
+sizes: install
+	$(BIN)/python scripts/wheel_env.py sizes
+
 clean:
-	rm -rf $(VENV) out .pytest_cache
+	rm -rf $(VENV) out dist .pytest_cache

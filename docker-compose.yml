@@ -12,7 +12,6 @@ x-sandgen: &sandgen
     DATABASE_URL: postgresql+psycopg://sandgen:sandgen@postgres:5432/sandgen
     CELERY_BROKER_URL: redis://redis:6379/0
     SANDGEN_DATA_DIR: /data
-    SANDGEN_MODEL_DIR: /app/artifacts/models/f50-cpu
   volumes:
     - sandgen-data:/data
   restart: unless-stopped
@@ -47,7 +46,7 @@ services:
 
   migrate:
     <<: *sandgen
-    command: ["alembic", "upgrade", "head"]
+    command: ["sandgen", "migrate"]
     restart: "no"
     depends_on:
       postgres:

@@ -10,6 +10,7 @@ from services.cli.util import emit, fail, need
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
     app.command("serve")(serve)
+    app.command("migrate")(migrate)
     app.command("worker")(worker)
     bench.command("catalog")(bench_catalog)
 
@@ -24,8 +25,8 @@ def serve(
     from services.api.server import serve as run
 
     settings = Settings()
-    if not settings.embedded or not settings.catalog_url.startswith("sqlite"):
-        need("service", "service mode (DATABASE_URL or CELERY_BROKER_URL)")
+    if not settings.embedded or not settings.catalog_url.startswith("sqlite") or settings.sandgen_redis_url:
+        need("service", "a PostgreSQL catalog, a Celery broker or a Redis rate limiter")
     if bool(settings.database_url) != bool(settings.celery_broker_url):
         typer.echo("note: only one of DATABASE_URL / CELERY_BROKER_URL is set; "
                    + ("jobs run in the embedded worker" if settings.embedded else "the catalog is the SQLite file"),
@@ -33,6 +34,25 @@ def serve(
     typer.echo(f"sandgen serve: {describe_mode(settings)}", err=True)
     settings.sandgen_host = host or settings.sandgen_host  # the bind address decides if keys are required
     run(settings, settings.sandgen_host, port or settings.sandgen_port)
+
+
+def migrate(as_json: bool = typer.Option(False, "--json", help="Print one JSON document.")) -> None:
+    """Bring the catalog (DATABASE_URL, or the embedded SQLite file) to the newest schema."""
+    from sqlalchemy.engine import make_url
+    from sqlalchemy.exc import SQLAlchemyError
+
+    from sandgen.catalog.db import head_revision, upgrade
+    from sandgen.config import Settings
+
+    settings = Settings()
+    if not settings.catalog_url.startswith("sqlite"):
+        need("service", "a PostgreSQL catalog")
+    catalog = make_url(settings.catalog_url).render_as_string(hide_password=True)
+    try:
+        upgrade(settings.catalog_url)
+    except SQLAlchemyError as exc:
+        fail(f"cannot migrate {catalog}: {exc.__class__.__name__}: {str(exc).splitlines()[0]}")
+    emit({"catalog": catalog, "revision": head_revision()}, as_json, f"{catalog} at revision {head_revision()}")
 
 
 def describe_mode(settings) -> str:

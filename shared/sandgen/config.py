@@ -37,7 +37,8 @@ class Settings(BaseSettings):
     sandgen_data_dir: Path = Field(
         default=Path.home() / ".sandgen", description="Folder of the embedded SQLite catalog and bundles."
     )
-    sandgen_model_dir: Path = Field(default=DEFAULT_MODEL_DIR, description="Default model directory.")
+    sandgen_model_dir: Path = Field(
+        default=DEFAULT_MODEL_DIR, description="Default model directory; unset = the model shipped in the package.")
     sandgen_models_dir: Path | None = Field(
         default=None,
         description="Folder whose sub-folders are the models a request may name; default: parent of the model dir.",

@@ -104,8 +104,13 @@ def test_wiring_dependencies_and_volumes():
         assert SERVICES[stateful]["volumes"], stateful
 
 
-def test_dockerfile_runs_the_api_and_installs_the_project():
+def test_dockerfile_runs_the_api_and_installs_the_built_wheel():
     text = (ROOT / "Dockerfile").read_text()
     assert 'CMD ["sandgen", "serve"' in text
     assert "-c constraints.txt" in text and "clients/python" in text
     assert (ROOT / "constraints.txt").is_file()
+    assert "python -m build" in text and "pip install --no-deps /tmp/dist/sandgen-*.whl" in text
+    build_stage, image = text.split("\nFROM ")[1:]
+    assert "COPY . ." in build_stage and "COPY . ." not in image and "pip install -e" not in text  # no checkout in the image
+    extras = [e for e in ("torch", "service", "deposition") if f"'{e}'" in text]
+    assert extras == ["torch", "service", "deposition"]

@@ -76,16 +76,33 @@ def test_generate_and_stats_from_the_wheel(installed):
     assert 0 < stats["shape"]["C_mean"] < 1
 
 
-@pytest.mark.parametrize("args,extra", [
-    (["generate", "--n", "2", "--out", "t", "--backend", "torch"], "torch"),
-    (["worker"], "service"),
-    (["assemble", "--source", "reference", "--reference", "g", "--out", "a.zip"], "deposition"),
-])
-def test_a_command_that_needs_a_missing_extra_names_it(installed, args, extra):
+MISSING_EXTRAS = """
+import json, sys
+from typer.testing import CliRunner
+from services.cli.main import app
+out = []
+for args in json.loads(sys.argv[1]):
+    res = CliRunner().invoke(app, args)
+    out.append([res.exit_code, res.output])
+print(json.dumps(out))
+"""
+
+
+def test_a_command_that_needs_a_missing_extra_names_it(installed):
     venv, run, env = installed
-    proc = subprocess.run([str(venv / "bin" / "sandgen"), *args], cwd=run, env=env,
-                          capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 2 and f"pip install 'sandgen[{extra}]'" in proc.stderr, proc.stderr[-2000:]
+    cases = {"torch": ["generate", "--n", "2", "--out", "t", "--backend", "torch"], "service": ["worker"],
+             "deposition": ["assemble", "--source", "reference", "--reference", "g", "--out", "a.zip"]}
+    proc = subprocess.run([str(venv / "bin" / "python"), "-c", MISSING_EXTRAS, json.dumps(list(cases.values()))],
+                          cwd=run, env=env, capture_output=True, text=True, timeout=120, check=True)
+    for extra, (code, output) in zip(cases, json.loads(proc.stdout)):
+        assert code == 2 and f"pip install 'sandgen[{extra}]'" in output, (extra, output)
+
+
+def test_migrate_from_the_wheel_reaches_the_checkouts_newest_revision(installed):
+    from sandgen.catalog.db import head_revision
+
+    done = _sandgen(installed, "migrate")
+    assert done["revision"] == head_revision() and done["catalog"].endswith("/data/catalog.sqlite")
 
 
 def _free_port() -> int:

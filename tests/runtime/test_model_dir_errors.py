@@ -69,10 +69,14 @@ def test_a_corrupt_file_is_named(model_copy, name, content):
         load_sampler(model_copy, "onnx")
 
 
-def test_the_model_option_and_variable_override_the_shipped_model(model_copy, tmp_path, monkeypatch):
-    monkeypatch.setenv("SANDGEN_MODEL_DIR", str(model_copy))
-    assert Settings().sandgen_model_dir == model_copy
+@pytest.mark.parametrize("how", ["--model", "SANDGEN_MODEL_DIR"])
+def test_the_model_option_and_variable_override_the_shipped_model(model_copy, tmp_path, monkeypatch, how):
     (model_copy / "denoiser.onnx").unlink()
-    res = CliRunner().invoke(app, ["generate", "--n", "1", "--out", str(tmp_path / "g"), "--model", str(model_copy)])
+    args = ["generate", "--n", "1", "--out", str(tmp_path / "g")]
+    if how == "--model":
+        args += ["--model", str(model_copy)]
+    else:
+        monkeypatch.setenv("SANDGEN_MODEL_DIR", str(model_copy))
+    res = CliRunner().invoke(app, args)
     assert res.exit_code == 2 and f"model {model_copy} lacks denoiser.onnx" in res.output
     assert not (tmp_path / "g").exists()

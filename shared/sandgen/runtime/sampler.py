@@ -18,7 +18,6 @@ from sandgen.extras import require
 from sandgen.model.card import CARD
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
-from sandgen.paths import DEFAULT_MODEL_DIR
 
 BACKENDS = ("onnx", "torch")
 #: Files each backend reads besides model.json and the card's latent_mean.
@@ -188,5 +187,7 @@ class Sampler:
 
 
 def load_sampler(model_dir: str | Path | None = None, backend: str = "onnx", threads: int | None = None) -> Sampler:
-    """A Sampler for `model_dir` (default: the shipped model, sandgen.paths.DEFAULT_MODEL_DIR)."""
-    return Sampler(model_dir or DEFAULT_MODEL_DIR, backend=backend, threads=threads)
+    """A Sampler for `model_dir` (default: SANDGEN_MODEL_DIR, else the shipped model)."""
+    from sandgen.config import Settings
+
+    return Sampler(model_dir or Settings().sandgen_model_dir, backend=backend, threads=threads)
