@@ -61,4 +61,4 @@ def test_generate_rejects_bad_input(tiny_model_dir, tmp_path, args, message):
 
 def test_generate_without_a_model_is_a_clear_error(tmp_path):
     res = runner.invoke(app, ["generate", "--n", "2", "--model", str(tmp_path / "none"), "--out", str(tmp_path / "g")])
-    assert res.exit_code == 2 and "not a trained model directory" in res.output
+    assert res.exit_code == 2 and f"no model directory at {tmp_path / 'none'}" in res.output
