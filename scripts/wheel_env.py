@@ -27,7 +27,8 @@ ROOT = Path(__file__).resolve().parents[1]
 #: What the build reads (shared/sandgen links in the shipped model and the migrations).
 SOURCES = ("pyproject.toml", "README.md", "shared/sandgen", "services")
 CACHE = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "sandgen" / "wheels"
-KEEP = 8  # cached wheels kept (the newest)
+KEEP = 8  # cached wheels kept: the newest, and any used within the last hour (another run may be installing it)
+KEEP_S = 3600
 #: The environments `sizes` measures: label -> extras.
 ENVIRONMENTS = {"base": "", "torch": "torch", "service": "service", "deposition": "deposition",
                 "all": "torch,service,deposition"}
@@ -66,6 +67,7 @@ def built_wheel() -> Path:
     folder = CACHE / source_hash()
     cached = sorted(folder.glob("sandgen-*.whl"))
     if cached:
+        os.utime(folder)  # recently used: not pruned
         return cached[0]
     folder.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="sandgen-build-") as tmp:
@@ -74,9 +76,20 @@ def built_wheel() -> Path:
         partial = folder / (wheel.name + ".part")
         shutil.copyfile(wheel, partial)
         os.replace(partial, folder / wheel.name)  # another process sees the whole wheel or none
-    for old in sorted(CACHE.iterdir(), key=lambda p: p.stat().st_mtime, reverse=True)[KEEP:]:
-        shutil.rmtree(old, ignore_errors=True)
+    _prune()
     return folder / wheel.name
+
+
+def _prune() -> None:
+    entries = []
+    for path in CACHE.iterdir():
+        try:
+            entries.append((path.stat().st_mtime, path))
+        except FileNotFoundError:  # pruned by another run meanwhile
+            pass
+    for mtime, old in sorted(entries, reverse=True)[KEEP:]:
+        if time.time() - mtime > KEEP_S:
+            shutil.rmtree(old, ignore_errors=True)
 
 
 def fresh_env(path: Path, wheel: Path, extras: str = "") -> float:
