@@ -30,7 +30,7 @@ from sandgen.paths import DEFAULT_MODEL_DIR, MIGRATIONS_DIR, PAPER_TABLES
 print(json.dumps({"sandgen": sandgen.__file__, "services": services.__file__, "model": str(DEFAULT_MODEL_DIR),
                   "migrations": str(MIGRATIONS_DIR), "tables": PAPER_TABLES.is_file(),
                   "extras_found": [m for m in ("torch", "psycopg", "celery", "redis", "bpy")
-                             if importlib.util.find_spec(m) is not None]}))
+                                   if importlib.util.find_spec(m) is not None]}))
 """
 
 
