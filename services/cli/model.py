@@ -7,7 +7,7 @@ from typing import Optional
 
 import typer
 
-from services.cli.util import emit, fail, progress_enabled
+from services.cli.util import emit, fail, need, progress_enabled
 
 train_app = typer.Typer(help="Train the autoencoder, then the diffusion model, into a model directory.", no_args_is_help=True)
 
@@ -29,6 +29,7 @@ def train_autoencoder_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Train the point-cloud autoencoder and write autoencoder.pt, node2vec.npy, model.json."""
+    need("torch", "training")
     from sandgen.model.presets import PRESETS
     from services.trainer.autoencoder import train_autoencoder
 
@@ -62,6 +63,7 @@ def train_diffusion_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Train the latent denoiser (improved DDPM, hybrid loss, EMA) and write denoiser.pt and model.json."""
+    need("torch", "training")
     from sandgen.model.presets import PRESETS
     from services.trainer.diffusion import train_diffusion
 
@@ -80,6 +82,7 @@ def export_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Export the decoder and the denoiser to ONNX (opset 17, dynamic batch)."""
+    need("torch", "export")
     from services.trainer.export import export_model
 
     try:
@@ -118,6 +121,8 @@ def generate_cmd(
         fail("--steps must be in 1..1000")
     if backend not in ("onnx", "torch"):
         fail(f"unknown backend {backend!r}: onnx or torch")
+    if backend == "torch":
+        need("torch", "--backend torch")
     try:
         smp = load_sampler(model, backend=backend, threads=threads)
     except (FileNotFoundError, ValueError) as exc:
@@ -155,6 +160,8 @@ def compare_cmd(
     from sandgen.data.folder import manifest_descriptors, read_manifest
     from sandgen.data.sand_atlas import REFERENCES, load_reference
     from sandgen.geometry.stats import compare_descriptors
+    if reference is not None:
+        need("torch", "compare")  # the point-cloud metrics; the descriptors alone need no torch
 
     if reference is None and real is None:
         fail("give a REFERENCE grain folder, --real ottawa, or both")
@@ -258,6 +265,7 @@ def bench_sampling_cmd(
 ) -> None:
     """Per-grain sampling cost: the paper's method (torch U-Net, ancestral 1,000 steps) against the
     default (onnxruntime, K steps), side by side in this run, and quality against K."""
+    need("torch", "bench sampling")
     from sandgen.runtime.bench import bench_sampling
 
     try:
@@ -314,6 +322,7 @@ def bench_fidelity_cmd(
     """The fidelity acceptance, measured: per seed the KS of D, C, F, E, V/D^3 and convexity against
     their 0.1 % critical value, the size statistics against chance's 99.9 % band, the out-of-range count;
     and the decoder on the validation grains."""
+    need("torch", "bench fidelity")  # the autoencoder's encoder for the decoder block
     from sandgen.jsonio import to_json
     from sandgen.model.fidelity import markdown_table
     from sandgen.runtime.fidelity_bench import bench_fidelity
@@ -351,6 +360,7 @@ def bench_latents_cmd(
 ) -> None:
     """Where the spread is lost: generated latents' spread by channel group against the training
     latents', and training latents noised to t* and denoised back."""
+    need("torch", "bench latents")  # the autoencoder's encoder
     from sandgen.runtime.latent_diagnostics import bench_latents
 
     try:

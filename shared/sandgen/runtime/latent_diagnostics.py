@@ -16,7 +16,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import torch
 
 SPARSE_KURTOSIS = 20.0
 
@@ -51,11 +50,10 @@ def renoised(sampler, x0: np.ndarray, t_star: int, rng: np.random.Generator, bat
 
     out = []
     for i in range(0, len(x0), batch_size):
-        x = torch.from_numpy(x0[i : i + batch_size].astype(np.float32))
-        t = torch.full((len(x),), int(t_star), dtype=torch.int64)
-        noise = torch.from_numpy(rng.standard_normal(x.shape).astype(np.float32))
-        xt = sampler.diffusion.q_sample(x, t, noise)
-        out.append(ancestral(sampler.denoise, sampler.diffusion, x.shape, rng, start=(xt, t_star)).numpy())
+        x = x0[i : i + batch_size].astype(np.float32)
+        t = np.full((len(x),), int(t_star), dtype=np.int64)
+        xt = sampler.diffusion.q_sample(x, t, rng.standard_normal(x.shape).astype(np.float32))
+        out.append(ancestral(sampler.denoise, sampler.diffusion, x.shape, rng, start=(xt, t_star)))
     return np.concatenate(out)
 
 
