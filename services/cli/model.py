@@ -102,7 +102,7 @@ def generate_cmd(
     """Generate grains: sample latents, decode, back to mm, mesh, measure; write a grain folder."""
     import time
 
-    from sandgen.data.folder import write_grain_folder
+    from sandgen.data.folder import manifest_descriptors, write_grain_folder
     from sandgen.geometry.stats import summary
     from sandgen.model.samplers import SAMPLERS
     from sandgen.runtime import load_sampler
@@ -130,7 +130,8 @@ def generate_cmd(
                        extra_columns={"outcome": [g.outcome for g in grains], "sample_index": [g.sample_index for g in grains]},
                        metrics=[g.metrics for g in grains])
     m = [g.metrics for g in grains]
-    stats = summary([r["D"] for r in m], [r["C"] for r in m], [r["F"] for r in m], [r["E"] for r in m])
+    stats = summary([r["D"] for r in m], [r["C"] for r in m], [r["F"] for r in m], [r["E"] for r in m],
+                    descriptors=manifest_descriptors(m))
     result = {**meta, "out": str(out), "count": n, "wall_s": round(wall, 2),
               "outcomes": {o: sum(g.outcome == o for g in grains) for o in sorted({g.outcome for g in grains})}, **stats}
     emit(result, as_json, f"wrote {n} grains to {out} in {wall:.1f} s (mean D {stats['size']['mean']:.4f} mm)")

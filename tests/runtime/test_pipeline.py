@@ -45,6 +45,7 @@ def test_generate_writes_a_grain_folder(tiny_model_dir, tmp_path):
     assert folder.meta["kind"] == "generated" and len(folder.names) == 6
     assert [r["sample_index"] for r in folder.manifest] == list(range(6))
     assert doc["size"]["mean"] == pytest.approx(np.mean([r["D"] for r in folder.manifest]))
+    assert doc["descriptors"]["convexity_median"] == pytest.approx(np.median([r["convexity"] for r in folder.manifest]))
 
 
 @pytest.mark.parametrize("args,message", [
