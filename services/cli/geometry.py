@@ -146,6 +146,7 @@ def metrics(
 def bench_geometry(
     n: int = typer.Option(1542, "--n", min=1, help="Number of synthetic grains."),
     seed: int = typer.Option(0, "--seed", min=0),
+    calibration: str = typer.Option("joint", "--calibration", help="Shape calibration of the grains: joint or paper."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Grains per second of synth, metrics and meshing over n synthetic grains, and meshing outcome rates."""
@@ -156,7 +157,7 @@ def bench_geometry(
     import numpy as np
     from tqdm import tqdm
 
-    from sandgen.data.synth import synth_grains
+    from sandgen.data.synth import CALIBRATIONS, synth_grains
     from sandgen.geometry.meshing import OUTCOMES, mesh_points
     from sandgen.geometry.metrics import batch_metrics
     from sandgen.geometry.sphere import min_sphere
@@ -164,9 +165,11 @@ def bench_geometry(
     def rate(seconds: float) -> dict:
         return {"seconds": round(seconds, 3), "grains_per_s": round(n / seconds, 1)}
 
+    if calibration not in CALIBRATIONS:
+        fail(f"unknown calibration {calibration!r}: one of {', '.join(CALIBRATIONS)}")
     load_before = os.getloadavg()[0]
     t = time.perf_counter()
-    verts, faces = synth_grains(n, seed)
+    verts, faces = synth_grains(n, seed, CALIBRATIONS[calibration])
     t_synth = time.perf_counter() - t
 
     t = time.perf_counter()
@@ -189,6 +192,7 @@ def bench_geometry(
 
     result = {
         "n": n,
+        "calibration": calibration,
         "machine": {"cpus": os.cpu_count(), "load_avg_1min_before": round(load_before, 2),
                     "load_avg_1min_after": round(os.getloadavg()[0], 2)},
         "synth": rate(t_synth),
