@@ -3,7 +3,7 @@
 Shape model. Each grain is star-shaped over the 600-direction template: vertex i sits at
 ``r_i * u_i``. The radius is an ellipsoidal form times a log-normal rough field,
 
-    r(u) = rho_E(R^T u) * exp(g(u)),   g(u) = sum_{l=2..L} sum_m a_lm Y_lm(u),
+    r(u) = rho_E(R^T u) * exp(g(u)),   g(u) = sum_{l=l_min..L} sum_m a_lm Y_lm(u)   (l_min = 2, L = 16),
 
 with Y_lm the real orthonormal spherical harmonics and independent Gaussian a_lm whose degree power
 (sum over m of the variances) follows a power law P_l ~ l^-beta, shared equally by the 2l+1
