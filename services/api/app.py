@@ -15,6 +15,7 @@ from sandgen import __version__
 from sandgen.catalog.db import session_factory, upgrade
 from sandgen.config import MAX_GENERATE_N, Settings
 from services.api.routes import assemblies, grains, health, jobs
+from services.api.routes.web import install_web
 from services.api.security import install_security
 from services.worker.dispatch import dispatcher_for
 
@@ -56,4 +57,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_security(app, settings)  # keys, limits, hosts, CORS, body size, 503 on a lost database
     for module in (health, grains, jobs, assemblies):
         app.include_router(module.router)
+    install_web(app)  # the catalog page at /
     return app

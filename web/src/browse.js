@@ -1,0 +1,207 @@
+// The browse view: the filter panel, the charts of the filtered set and the paged grid of grains.
+import paper from "../../shared/sandgen/reference/f50_paper_tables.json";
+import { getJson } from "./api.js";
+import { createTernary, drawGradation, gradationPoints } from "./charts.js";
+
+export const PAGE_SIZE = 48;
+// Points on the ternary chart: all grains of a small set, else SAMPLE_BANDS bands of SAMPLE_PER_BAND
+// grains each, starting at the set's size deciles (so that nothing downloads the whole catalog).
+const SAMPLE_BANDS = 10;
+const SAMPLE_PER_BAND = 40;
+const CFE_FIELDS = ["c_min", "c_max", "f_min", "f_max", "e_min", "e_max"];
+
+const $ = (id) => document.getElementById(id);
+const fmt = (v, digits = 3) => (v === null || v === undefined ? "-" : Number(v).toFixed(digits));
+
+const state = { filter: {}, cursors: [null], page: 0, count: null, shown: 0, gridGen: 0, chartGen: 0 };
+let ternary = null;
+let firstGrid = false;
+
+// The filled fields of a form as query parameters (the empty ones are not sent).
+export function filledFields(form) {
+  const out = {};
+  for (const input of form.querySelectorAll("input[name], select[name]")) {
+    if (input.value.trim() !== "") out[input.name] = input.value.trim();
+  }
+  return out;
+}
+
+export const currentFilter = () => ({ ...state.filter });
+
+function card(g) {
+  const a = document.createElement("a");
+  a.className = "card";
+  a.href = `#/grain/${encodeURIComponent(g.id)}`;
+  Object.assign(a.dataset, { id: g.id, d: g.D_mm, c: g.C, f: g.F, e: g.E });
+  const bar = document.createElement("span");
+  bar.className = "cfe-bar";
+  for (const axis of ["C", "F", "E"]) {
+    const part = document.createElement("i");
+    part.className = `part-${axis.toLowerCase()}`;
+    part.style.width = `${(100 * g[axis]).toFixed(1)}%`;
+    bar.append(part);
+  }
+  const dl = document.createElement("dl");
+  const rows = [["D", `${fmt(g.D_mm, 4)} mm`], ["C", fmt(g.C)], ["F", fmt(g.F)], ["E", fmt(g.E)]];
+  if (g.convexity !== undefined && g.convexity !== null) {
+    a.dataset.convexity = g.convexity;
+    rows.push(["convexity", fmt(g.convexity)]);
+  }
+  for (const [name, value] of rows) {
+    const dt = document.createElement("dt");
+    dt.textContent = name;
+    const dd = document.createElement("dd");
+    dd.textContent = value;
+    dd.dataset.field = name;
+    dl.append(dt, dd);
+  }
+  a.append(bar, dl);
+  return a;
+}
+
+function showError(element, error) {
+  element.hidden = !error;
+  element.textContent = error ? error.message : "";
+}
+
+function updateCountLine(shown) {
+  const from = state.page * PAGE_SIZE + (shown ? 1 : 0);
+  const total = state.count === null ? "" : ` of ${state.count.toLocaleString("en")}`;
+  $("grid-count").textContent = `grains ${from}-${state.page * PAGE_SIZE + shown}${total}`;
+}
+
+async function loadGrid() {
+  const generation = ++state.gridGen;
+  const grid = $("grid");
+  grid.setAttribute("aria-busy", "true");
+  try {
+    const page = await getJson("/grains", { ...state.filter, limit: PAGE_SIZE, cursor: state.cursors[state.page] });
+    if (generation !== state.gridGen) return;
+    grid.replaceChildren(...page.items.map(card));
+    state.shown = page.items.length;
+    if (page.next_cursor) state.cursors[state.page + 1] = page.next_cursor;
+    else state.cursors.length = state.page + 1;
+    $("page-next").disabled = !page.next_cursor;
+    $("page-prev").disabled = state.page === 0;
+    $("page-number").textContent = `page ${state.page + 1}`;
+    updateCountLine(page.items.length);
+    const wantsConvexity = "convexity_min" in state.filter || "convexity_max" in state.filter;
+    const note = $("filter-note");
+    note.hidden = !(wantsConvexity && page.items.length && !("convexity" in page.items[0]));
+    note.textContent = note.hidden ? "" : "This catalog does not report convexity: the convexity bounds do not apply.";
+    showError($("grid-error"), null);
+    if (!firstGrid) {
+      firstGrid = true;
+      performance.mark("first-grid");
+    }
+  } catch (error) {
+    if (generation === state.gridGen) {
+      grid.replaceChildren();
+      showError($("grid-error"), error);
+    }
+  } finally {
+    if (generation === state.gridGen) {  // tests wait for this count to move
+      grid.dataset.loaded = String(Number(grid.dataset.loaded || 0) + 1);
+      grid.setAttribute("aria-busy", "false");
+    }
+  }
+}
+
+// Decile starts of D from a size table (piecewise linear between the table's quantiles).
+function decileStarts(size) {
+  const knots = [[0, size.min], [0.1, size.D10], [0.3, size.D30], [0.5, size.median], [0.6, size.D60], [1, size.max]];
+  const at = (p) => {
+    for (let i = 1; i < knots.length; i++) {
+      const [p0, d0] = knots[i - 1], [p1, d1] = knots[i];
+      if (p <= p1) return d0 + ((p - p0) / (p1 - p0)) * (d1 - d0);
+    }
+    return size.max;
+  };
+  return Array.from({ length: SAMPLE_BANDS }, (_, i) => at(i / SAMPLE_BANDS));
+}
+
+async function samplePoints(stats) {
+  if (!stats.count) return [];
+  if (stats.count <= SAMPLE_BANDS * SAMPLE_PER_BAND) {
+    return (await getJson("/grains", { ...state.filter, limit: stats.count })).items;
+  }
+  const floor = Number(state.filter.d_min || 0);
+  const pages = await Promise.all(decileStarts(stats.size).map((d) =>
+    getJson("/grains", { ...state.filter, d_min: Math.max(d, floor), limit: SAMPLE_PER_BAND })));
+  const seen = new Map();
+  for (const page of pages) for (const g of page.items) seen.set(g.id, g);
+  return [...seen.values()];
+}
+
+async function loadCharts() {
+  const generation = ++state.chartGen;
+  try {
+    const stats = await getJson("/stats", state.filter);
+    if (generation !== state.chartGen) return;
+    state.count = stats.count;
+    updateCountLine(state.shown || 0);
+    const reference = paper.database;
+    drawGradation($("gradation"), [
+      { label: `filtered set (${stats.count.toLocaleString("en")})`, className: "filtered", points: gradationPoints(stats.size) },
+      { label: `paper's database (${reference.grains.toLocaleString("en")})`, className: "reference", points: gradationPoints(reference.size) },
+    ]);
+    const s = stats.size, sh = stats.shape;
+    $("stats").textContent = stats.count
+      ? `${stats.count.toLocaleString("en")} grains · D10 ${fmt(s.D10, 4)} · D30 ${fmt(s.D30, 4)} · D60 ${fmt(s.D60, 4)} mm · `
+        + `Cu ${fmt(s.Cu, 2)} · Cc ${fmt(s.Cc, 2)} · mean C/F/E ${fmt(sh.C_mean)} / ${fmt(sh.F_mean)} / ${fmt(sh.E_mean)}`
+      : "No grain matches the filter.";
+    const points = await samplePoints(stats);
+    if (generation !== state.chartGen) return;
+    const ref = reference.shape;
+    $("ternary").dataset.points = String(points.length);
+    ternary.showPoints(points, [
+      { C: ref.C_mean, F: ref.F_mean, E: ref.E_mean, className: "ref-mean", label: "paper mean" },
+      ...(sh ? [{ C: sh.C_mean, F: sh.F_mean, E: sh.E_mean, className: "set-mean", label: "set mean" }] : []),
+    ]);
+    $("ternary-caption").textContent =
+      `Shape C/F/E of ${points.length.toLocaleString("en")} grains`
+      + (points.length < stats.count ? " sampled across the size range" : "") + ": drag to select a region";
+  } catch (error) {
+    if (generation === state.chartGen) $("stats").textContent = `Statistics unavailable: ${error.message}`;
+  }
+}
+
+// Read the filter panel and reload everything from the first page.
+export function applyFilter() {
+  state.filter = filledFields($("filter-form"));
+  state.cursors = [null];
+  state.page = 0;
+  ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));
+  return Promise.all([loadGrid(), loadCharts()]);
+}
+
+// Reload the current filter (after new grains arrived).
+export function refresh() {
+  state.cursors = state.cursors.slice(0, state.page + 1);
+  return Promise.all([loadGrid(), loadCharts()]);
+}
+
+export function initBrowse() {
+  const form = $("filter-form");
+  ternary = createTernary($("ternary"), (region) => {
+    for (const name of CFE_FIELDS) form.elements[name].value = region[name];
+    applyFilter();
+  });
+  form.addEventListener("submit", (event) => {
+    event.preventDefault();
+    applyFilter();
+  });
+  $("filter-clear").addEventListener("click", () => {
+    form.reset();
+    applyFilter();
+  });
+  $("page-next").addEventListener("click", () => {
+    state.page += 1;
+    loadGrid();
+  });
+  $("page-prev").addEventListener("click", () => {
+    state.page = Math.max(0, state.page - 1);
+    loadGrid();
+  });
+  return applyFilter();
+}
