@@ -172,13 +172,19 @@ export function applyFilter() {
   state.cursors = [null];
   state.page = 0;
   ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));
-  return Promise.all([loadGrid(), loadCharts()]);
+  return loadAll();
+}
+
+// The grid first (it is what people wait for), then the statistics and the sample of the charts.
+async function loadAll() {
+  await loadGrid();
+  await loadCharts();
 }
 
 // Reload the current filter (after new grains arrived).
 export function refresh() {
   state.cursors = state.cursors.slice(0, state.page + 1);
-  return Promise.all([loadGrid(), loadCharts()]);
+  return loadAll();
 }
 
 export function initBrowse() {

@@ -29,7 +29,7 @@ export class Viewer {
     this.camera.add(sun);
     this.scene.add(this.camera);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.enableDamping = true;
+    this.controls.addEventListener("change", () => this.render());
     this.group = new THREE.Group();
     this.scene.add(this.group);
     this.resize = () => {
@@ -37,17 +37,15 @@ export class Viewer {
       this.renderer.setSize(w, h);
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
+      this.render();
     };
     window.addEventListener("resize", this.resize);
     this.resize();
-    this.running = true;
-    const loop = () => {
-      if (!this.running) return;
-      this.controls.update();
-      this.renderer.render(this.scene, this.camera);
-      requestAnimationFrame(loop);
-    };
-    loop();
+  }
+
+  // Draw one frame (on demand: after a change of view, not in a loop).
+  render() {
+    if (this.renderer) this.renderer.render(this.scene, this.camera);
   }
 
   // Show geometries (mm), centred, the camera fitted to their bounding sphere.
@@ -67,15 +65,16 @@ export class Viewer {
     this.controls.minDistance = r * 0.5;
     this.controls.maxDistance = r * 20;
     this.controls.update();
+    this.render();
   }
 
   dispose() {
-    this.running = false;
     window.removeEventListener("resize", this.resize);
     this.controls.dispose();
     this.group.traverse((o) => o.geometry && o.geometry.dispose());
     this.renderer.dispose();
     this.renderer.forceContextLoss();
+    this.renderer = null;
     this.container.replaceChildren();
   }
 }

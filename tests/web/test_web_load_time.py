@@ -1,0 +1,64 @@
+"""Time to the first grid of the browse page over a 50,000-grain catalog (embedded SQLite), measured
+in the browser: the `first-grid` performance mark against the navigation start. Figures go to
+out/web/load_time.json.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import statistics
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from conftest import SHOTS, fill_catalog, real_grains, wait_js
+from sandgen.config import Settings
+from services.api.server import ApiServer
+
+GRAINS = 50_000
+LOADS = 3
+LIMIT_MS = 1000.0
+
+
+@pytest.fixture(scope="module")
+def big_site(tmp_path_factory):
+    """`sandgen serve` (embedded, no worker) over 50,000 rows reusing 96 real synthetic meshes (32 grains
+    at 3 scales) with their own measures; the catalog lives in RAM (/dev/shm) when there is one."""
+    shm = Path("/dev/shm")
+    data = Path(tempfile.mkdtemp(prefix="sandgen-web-", dir=shm if shm.is_dir() else tmp_path_factory.getbasetemp()))
+    try:
+        fill_catalog(data / "catalog.sqlite", real_grains(32, seed=5, scales=(0.8, 1.0, 1.25)), GRAINS)
+        settings = Settings(database_url=None, celery_broker_url=None, sandgen_data_dir=data,
+                            sandgen_embedded_worker=False)
+        with ApiServer(settings, log_path=data / "api.log") as server:
+            yield server
+    finally:
+        shutil.rmtree(data, ignore_errors=True)
+
+
+TIMING = """() => {
+  const nav = performance.getEntriesByType('navigation')[0];
+  return {first_grid_ms: performance.getEntriesByName('first-grid')[0].startTime,
+          response_end_ms: nav.responseEnd, dom_content_loaded_ms: nav.domContentLoadedEventEnd,
+          cards: document.querySelectorAll('#grid .card').length};
+}"""
+
+
+def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_site, page):
+    p = page.page
+    loads = []
+    for _ in range(LOADS):
+        p.goto(big_site.url + "/")
+        wait_js(p, "() => performance.getEntriesByName('first-grid').length")
+        loads.append(p.evaluate(TIMING))
+    wait_js(p, "() => /of 50,000/.test(document.querySelector('#grid-count').textContent)")
+    assert all(load["cards"] == 48 for load in loads)
+    first = [load["first_grid_ms"] for load in loads]
+    result = {"grains": GRAINS, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
+              "first_grid_ms_median": statistics.median(first)}
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result))
+    assert max(first) < LIMIT_MS, result
