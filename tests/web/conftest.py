@@ -28,20 +28,27 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
 
 
 def chromium_path() -> str | None:
-    """The Chromium binary: SANDGEN_CHROMIUM, else `chromium` on PATH, else /usr/bin/chromium."""
-    for candidate in (os.environ.get("SANDGEN_CHROMIUM"), shutil.which("chromium"), "/usr/bin/chromium"):
+    """The Chromium binary: SANDGEN_CHROMIUM when set, else `chromium` on PATH, else /usr/bin/chromium."""
+    given = os.environ.get("SANDGEN_CHROMIUM")
+    for candidate in ([given] if given else [shutil.which("chromium"), "/usr/bin/chromium"]):
         if candidate and Path(candidate).is_file() and os.access(candidate, os.X_OK):
             return candidate
     return None
 
 
+def require_chromium() -> str:
+    """The Chromium binary, or a test failure naming the command that installs it."""
+    path = chromium_path()
+    if path is None:
+        pytest.fail(f"no Chromium found for the browser tests: install it with `{INSTALL}` (as root; .ci/run "
+                    "does it), or set SANDGEN_CHROMIUM to its path", pytrace=False)
+    return path
+
+
 @pytest.fixture(scope="session")
 def browser(tmp_path_factory):
     """One headless Chromium for the session, with a fresh profile."""
-    path = chromium_path()
-    if path is None:
-        pytest.fail(f"no Chromium found for the browser tests: install it with `{INSTALL}` (as root), "
-                    "or set SANDGEN_CHROMIUM to its path", pytrace=False)
+    path = require_chromium()
     from playwright.sync_api import sync_playwright
 
     profile = tmp_path_factory.mktemp("chromium-profile")

@@ -63,6 +63,16 @@ def test_the_page_has_no_inline_script_or_style():
     assert not re.search(r"https?://", html), "the page must load nothing from another origin"
 
 
+def test_no_browser_fails_the_browser_tests_with_the_install_command(monkeypatch):
+    from conftest import require_chromium
+
+    monkeypatch.setenv("SANDGEN_CHROMIUM", "/nonexistent/chromium")
+    with pytest.raises(pytest.fail.Exception, match="apt-get update && apt-get install -y chromium"):
+        require_chromium()
+    monkeypatch.delenv("SANDGEN_CHROMIUM")
+    assert require_chromium()  # this machine has one (.ci/run installs it)
+
+
 @pytest.fixture(params=["open reads", "keyed reads"])
 def client(request, tmp_path):
     keyed = request.param == "keyed reads"
