@@ -47,7 +47,7 @@ def test_browse_and_filter_by_a_d_range_and_a_ternary_region(site, page):
     assert len(shown) == len(api_grains(site)) > 0
     wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")
     SHOTS.mkdir(parents=True, exist_ok=True)
-    p.screenshot(path=str(SHOTS / "browse.png"), full_page=True)
+    p.screenshot(path=str(SHOTS / "browse.png"))
 
     lo, hi = 0.15, 0.25
     p.fill("#filter-form [name=d_min]", str(lo))
@@ -82,6 +82,27 @@ def test_browse_and_filter_by_a_d_range_and_a_ternary_region(site, page):
     inside = [g for g in api_grains(site) if all(bounds[f"{a}_min"] <= g[a.upper()] <= bounds[f"{a}_max"] for a in "cfe")]
     assert {c["id"] for c in shown} == {g["id"] for g in inside} and shown
     assert p.get_attribute("#ternary polygon.region", "points")
+
+
+def test_convexity_bounds_are_sent_only_when_filled_and_shown_only_when_the_api_has_them(site, page):
+    p = page.page
+    urls = []
+    p.on("request", lambda r: urls.append(r.url))
+    open_page(p, site.url)
+    assert urls and not any("convexity" in u for u in urls)
+    p.fill("#filter-form [name=convexity_min]", "0.5")
+    p.fill("#filter-form [name=convexity_max]", "1")
+    reload_grid(p, lambda: p.click("#filter-apply"))
+    assert any("/grains?" in u and "convexity_min=0.5" in u and "convexity_max=1" in u for u in urls)
+    shown = cards(p)
+    expected = api_grains(site, convexity_min=0.5, convexity_max=1)
+    assert {c["id"] for c in shown} == {g["id"] for g in expected}
+    spec = httpx.get(site.url + "/openapi.json", timeout=30).json()["paths"]["/grains"]["get"]
+    if any(q["name"] == "convexity_min" for q in spec["parameters"]):  # the API filters by convexity
+        assert all(0.5 <= float(c["convexity"]) <= 1 for c in shown) and p.is_hidden("#filter-note")
+    else:  # it does not (yet): the page says so and the cards carry none
+        assert "does not report convexity" in p.inner_text("#filter-note")
+        assert not any("convexity" in c for c in shown)
 
 
 def test_one_grain_in_3d_and_its_stl_re_measures_to_the_catalog_d(site, page, tmp_path):
