@@ -54,6 +54,7 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
         wait_js(p, "() => performance.getEntriesByName('first-grid').length")
         loads.append(p.evaluate(TIMING))
     wait_js(p, "() => /of 50,000/.test(document.querySelector('#grid-count').textContent)")
+    wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")  # no request left in flight
     assert all(load["cards"] == 48 for load in loads)
     first = [load["first_grid_ms"] for load in loads]
     result = {"grains": GRAINS, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
