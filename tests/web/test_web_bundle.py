@@ -64,7 +64,7 @@ def test_the_page_has_no_inline_script_or_style():
 
 
 def test_no_browser_fails_the_browser_tests_with_the_install_command(monkeypatch):
-    from conftest import require_chromium
+    from web_helpers import require_chromium
 
     monkeypatch.setenv("SANDGEN_CHROMIUM", "/nonexistent/chromium")
     with pytest.raises(pytest.fail.Exception, match="apt-get update && apt-get install -y chromium"):

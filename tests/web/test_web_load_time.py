@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import SHOTS, fill_catalog, real_grains, wait_js
+from web_helpers import SHOTS, fill_catalog, real_grains, wait_js
 from sandgen.config import Settings
 from services.api.server import ApiServer
 
@@ -53,9 +53,22 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
         p.goto(big_site.url + "/")
         wait_js(p, "() => performance.getEntriesByName('first-grid').length")
         loads.append(p.evaluate(TIMING))
-    wait_js(p, "() => /of 50,000/.test(document.querySelector('#grid-count').textContent)")
-    wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")  # no request left in flight
+        # the charts' requests end before the next load, which then has the server to itself
+        wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")
+    assert "of 50,000" in p.inner_text("#grid-count")
     assert all(load["cards"] == 48 for load in loads)
+    # the pager walks the cursor of GET /grains: the next 48 in D order, then back
+    first_page = p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])")
+    for button, expect in (("#page-next", "page 2"), ("#page-prev", "page 1")):
+        before = p.get_attribute("#grid", "data-loaded")
+        p.click(button)
+        wait_js(p, "b => document.querySelector('#grid').dataset.loaded !== b", before)
+        assert p.inner_text("#page-number") == expect
+        if expect == "page 2":
+            second = p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])")
+            assert len(second) == 48 and not {i for i, _ in second} & {i for i, _ in first_page}
+            assert min(d for _, d in second) >= max(d for _, d in first_page)
+    assert p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])") == first_page
     first = [load["first_grid_ms"] for load in loads]
     result = {"grains": GRAINS, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
               "first_grid_ms_median": statistics.median(first)}

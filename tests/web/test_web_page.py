@@ -12,7 +12,7 @@ import httpx
 import numpy as np
 import pytest
 
-from conftest import SHOTS, pixel_std, wait_js
+from web_helpers import SHOTS, pixel_std, wait_js
 
 H = math.sqrt(3) / 2
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import httpx
 
-from conftest import wait_js
+from web_helpers import wait_js
 from sandgen.catalog.db import engine_for, upgrade
 from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres, seed_catalog
 from sandgen.config import Settings
