@@ -65,9 +65,9 @@ function showError(element, error) {
 }
 
 function updateCountLine(shown) {
-  const from = state.page * PAGE_SIZE + (shown ? 1 : 0);
+  const from = state.page * PAGE_SIZE + 1;
   const total = state.count === null ? "" : ` of ${state.count.toLocaleString("en")}`;
-  $("grid-count").textContent = `grains ${from}-${state.page * PAGE_SIZE + shown}${total}`;
+  $("grid-count").textContent = shown ? `grains ${from}-${from + shown - 1}${total}` : "no grains";
 }
 
 async function loadGrid() {
