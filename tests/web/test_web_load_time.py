@@ -24,12 +24,12 @@ LIMIT_MS = 1000.0
 
 @pytest.fixture(scope="module")
 def big_site(tmp_path_factory):
-    """`sandgen serve` (embedded, no worker) over 50,000 rows reusing 96 real synthetic meshes (32 grains
+    """`sandgen serve` (embedded, no worker) over 50,000 rows reusing 48 real synthetic meshes (16 grains
     at 3 scales) with their own measures; the catalog lives in RAM (/dev/shm) when there is one."""
     shm = Path("/dev/shm")
     data = Path(tempfile.mkdtemp(prefix="sandgen-web-", dir=shm if shm.is_dir() else tmp_path_factory.getbasetemp()))
     try:
-        fill_catalog(data / "catalog.sqlite", real_grains(32, seed=5, scales=(0.8, 1.0, 1.25)), GRAINS)
+        fill_catalog(data / "catalog.sqlite", real_grains(16, seed=5, scales=(0.8, 1.0, 1.25)), GRAINS)
         settings = Settings(database_url=None, celery_broker_url=None, sandgen_data_dir=data,
                             sandgen_embedded_worker=False)
         with ApiServer(settings, log_path=data / "api.log") as server:

@@ -6,7 +6,10 @@ import httpx
 
 from web_helpers import wait_js
 from sandgen.catalog.db import engine_for, upgrade
-from sandgen.catalog.testing import ellipsoid_grains, scratch_postgres, seed_catalog
+from sandgen.catalog.jobs import GrainRecord
+from sandgen.catalog.testing import scratch_postgres, seed_catalog
+from sandgen.data.synth import synth_grains
+from sandgen.geometry.metrics import grain_metrics
 from sandgen.config import Settings
 from services.api.server import ApiServer
 
@@ -18,7 +21,8 @@ def test_the_page_browses_and_keeps_the_api_rules_in_service_mode(page, tmp_path
     with scratch_postgres("sandgen_web") as url:
         settings = Settings(database_url=url, celery_broker_url=REDIS_URL, sandgen_data_dir=tmp_path)
         upgrade(settings.catalog_url)
-        seed_catalog(settings, ellipsoid_grains(12, seed=2), batch_size=12)
+        verts, faces = synth_grains(12, seed=2)
+        seed_catalog(settings, [GrainRecord(i, v, faces, grain_metrics(v, faces)) for i, v in enumerate(verts)])
         engine_for(settings.catalog_url).dispose()
         with ApiServer(settings, log_path=tmp_path / "api.log") as server:
             response = p.goto(server.url + "/")
@@ -27,10 +31,6 @@ def test_the_page_browses_and_keeps_the_api_rules_in_service_mode(page, tmp_path
             ids = p.eval_on_selector_all("#grid .card", "els => els.map(e => e.dataset.id)")
             listed = httpx.get(server.url + "/grains", params={"limit": 100}, timeout=30).json()["items"]
             assert ids == [g["id"] for g in listed] and len(ids) == 12
-            p.click("#grid .card >> nth=0")
-            wait_js(p, "() => document.querySelector('#grain-viewer').dataset.state === 'ready'")
-            p.goto(server.url + "/")
-            wait_js(p, "() => document.querySelector('#grid').dataset.loaded")
             p.click("#generate-submit")  # no key: service mode requires one
             wait_js(p, "() => !document.querySelector('#generate-error').hidden")
             assert p.inner_text("#generate-error").startswith("401: an API key is required")

@@ -1,7 +1,7 @@
 // The sandgen catalog page: a hash router over the browse, grain and assembly views.
 import { setKey } from "./api.js";
 import { closeAssembly, initAssembly, showAssembly } from "./assembly.js";
-import { initBrowse } from "./browse.js";
+import { applyFilter, initBrowse } from "./browse.js";
 import { closeGrain, initGrain, showGrain } from "./grain.js";
 import { initOrders } from "./order.js";
 
@@ -21,7 +21,10 @@ function start() {
   const key = document.getElementById("api-key");
   key.value = "";
   key.addEventListener("input", () => setKey(key.value));
-  document.getElementById("key-form").addEventListener("submit", (event) => event.preventDefault());
+  document.getElementById("key-form").addEventListener("submit", (event) => {
+    event.preventDefault();  // Enter in the key field reloads the catalog with the key (keyed reads)
+    applyFilter();
+  });
   initGrain();
   initAssembly();
   initOrders();
