@@ -118,7 +118,7 @@ def test_one_grain_in_3d_and_its_stl_re_measures_to_the_catalog_d(site, page, tm
     canvas = p.locator("#grain-viewer canvas")
     still = canvas.screenshot()
     assert pixel_std(still) > 5, "the 3D canvas is blank"
-    p.screenshot(path=str(SHOTS / "grain.png"))
+    p.screenshot(path=str(SHOTS / "grain.png"), clip={"x": 0, "y": 0, "width": 1280, "height": 610})
     # rotate by dragging, zoom with the wheel: the view changes
     cb = canvas.bounding_box()
     cx, cy = cb["x"] + cb["width"] / 2, cb["y"] + cb["height"] / 2
