@@ -6,7 +6,10 @@ A missing browser fails these tests with the command that installs it (they neve
 
 from __future__ import annotations
 
+import shutil
+import tempfile
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -88,3 +91,20 @@ def site(tmp_path_factory, tiny_model_dir):
         yield Site(server.url, settings, token, server)
 
 
+BIG_CATALOG = 50_000
+
+
+@pytest.fixture(scope="module")
+def big_site(tmp_path_factory):
+    """`sandgen serve` (embedded, no worker) over 50,000 rows reusing 48 real synthetic meshes (16 grains
+    at 3 scales) with their own measures; the catalog lives in RAM (/dev/shm) when there is one."""
+    shm = Path("/dev/shm")
+    data = Path(tempfile.mkdtemp(prefix="sandgen-web-", dir=shm if shm.is_dir() else tmp_path_factory.getbasetemp()))
+    try:
+        fill_catalog(data / "catalog.sqlite", real_grains(16, seed=5, scales=(0.8, 1.0, 1.25)), BIG_CATALOG)
+        settings = Settings(database_url=None, celery_broker_url=None, sandgen_data_dir=data,
+                            sandgen_embedded_worker=False)
+        with ApiServer(settings, log_path=data / "api.log") as server:
+            yield Site(server.url, settings, None, server)
+    finally:
+        shutil.rmtree(data, ignore_errors=True)

@@ -102,3 +102,34 @@ def pixel_std(png: bytes) -> float:
     from PIL import Image
 
     return float(np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=np.float64).std())
+
+
+def placed_assembly_bundle(out_zip: Path, n: int = 7, seed: int = 4) -> dict:
+    """A bundle of n real synthetic grains set side by side on the container floor (no pour), measured
+    and written by the assembly code itself (sandgen.assembly); returns its metrics."""
+    from sandgen.assembly import metrics as am
+    from sandgen.assembly.bundle import container_mesh, write_bundle
+    from sandgen.assembly.deposition import Container
+    from sandgen.assembly.pipeline import measure
+    from sandgen.assembly.sections import all_sections
+    from sandgen.data.synth import synth_grains
+
+    container = Container(diameter_mm=1.4, height_mm=0.6)
+    verts, faces = synth_grains(n, seed=seed)
+    angles = np.linspace(0, 2 * np.pi, n - 1, endpoint=False)
+    spots = [(0.0, 0.0)] + [(0.42 * np.cos(a), 0.42 * np.sin(a)) for a in angles]
+    world, centres = [], []
+    for v, (x, y) in zip(verts, spots):
+        v = v - am.centroid(v, faces)
+        v = v + [x, y, -v[:, 2].min() + 0.005]
+        world.append(v)
+        centres.append(am.centroid(v, faces))
+    median_d = float(np.median([np.ptp(v, axis=0).max() for v in world]))
+    metrics, edges = measure(world, [faces] * n, np.array(centres), container, median_d, 0.03)
+    rows = [{"id": k, "source_id": f"synthetic-{k}", "D": 0.0, "C": 0.0, "F": 0.0, "E": 0.0, "volume": 0.0,
+             "x": c[0], "y": c[1], "z": c[2], "qw": 1.0, "qx": 0.0, "qy": 0.0, "qz": 0.0}
+            for k, c in enumerate(centres)]
+    images = all_sections(world, [faces] * n, container.radius_mm, container.height_mm)
+    write_bundle(out_zip, "stl", world, [faces] * n, container_mesh(container.radius_mm, container.height_mm, 0.1),
+                 rows, metrics, edges, images, {"kind": "sandgen assembly", "source": {"placed": True}})
+    return metrics

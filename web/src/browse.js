@@ -26,8 +26,6 @@ export function filledFields(form) {
   return out;
 }
 
-export const currentFilter = () => ({ ...state.filter });
-
 function card(g) {
   const a = document.createElement("a");
   a.className = "card";

@@ -1,6 +1,6 @@
 // The order forms: a generation job (progress polled until done, then the grid reloads) and an assembly.
 import { getJson, postJson } from "./api.js";
-import { currentFilter, filledFields, refresh } from "./browse.js";
+import { filledFields, refresh } from "./browse.js";
 
 const $ = (id) => document.getElementById(id);
 const POLL_MS = 500;
@@ -80,7 +80,7 @@ export function initOrders() {
 
   const asm = $("assembly-form");
   $("assembly-fill").addEventListener("click", () => {
-    const filter = currentFilter();
+    const filter = filledFields($("filter-form"));  // what the filter panel shows
     for (const name of ["d_min", "d_max", "c_min", "c_max", "f_min", "f_max", "e_min", "e_max"]) {
       asm.elements[name].value = filter[name] ?? "";
     }

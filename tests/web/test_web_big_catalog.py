@@ -6,36 +6,13 @@ out/web/load_time.json.
 from __future__ import annotations
 
 import json
-import shutil
 import statistics
-import tempfile
-from pathlib import Path
 
-import pytest
-
-from web_helpers import SHOTS, fill_catalog, real_grains, wait_js
-from sandgen.config import Settings
-from services.api.server import ApiServer
+from web_helpers import SHOTS, wait_js
 
 GRAINS = 50_000
 LOADS = 3
 LIMIT_MS = 1000.0
-
-
-@pytest.fixture(scope="module")
-def big_site(tmp_path_factory):
-    """`sandgen serve` (embedded, no worker) over 50,000 rows reusing 48 real synthetic meshes (16 grains
-    at 3 scales) with their own measures; the catalog lives in RAM (/dev/shm) when there is one."""
-    shm = Path("/dev/shm")
-    data = Path(tempfile.mkdtemp(prefix="sandgen-web-", dir=shm if shm.is_dir() else tmp_path_factory.getbasetemp()))
-    try:
-        fill_catalog(data / "catalog.sqlite", real_grains(16, seed=5, scales=(0.8, 1.0, 1.25)), GRAINS)
-        settings = Settings(database_url=None, celery_broker_url=None, sandgen_data_dir=data,
-                            sandgen_embedded_worker=False)
-        with ApiServer(settings, log_path=data / "api.log") as server:
-            yield server
-    finally:
-        shutil.rmtree(data, ignore_errors=True)
 
 
 TIMING = """() => {
@@ -76,3 +53,50 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
     (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result))
     assert max(first) < LIMIT_MS, result
+
+
+def test_the_assembly_form_posts_the_ranges_and_opens_the_assembly_page(big_site, page):
+    p = page.page
+    posted = []
+    p.on("request", lambda r: posted.append(r.post_data_json) if r.method == "POST" else None)
+    p.goto(big_site.url + "/")
+    wait_js(p, "() => document.querySelector('#grid').dataset.loaded")
+    for name, value in (("d_min", "0.2"), ("d_max", "0.3"), ("c_min", "0.3"), ("c_max", "0.6")):
+        p.fill(f"#filter-form [name={name}]", value)
+    p.click("#assembly-fill")
+    p.fill("#assembly-form [name=diameter_mm]", "1.2")
+    p.click("#assembly-submit")
+    wait_js(p, "() => /^#\\/assembly\\//.test(location.hash)")
+    assert posted == [{"size": {"d_min": 0.2, "d_max": 0.3}, "shape": {"C": [0.3, 0.6]}, "source": "catalog",
+                       "seed": 0, "format": "stl", "container": {"diameter_mm": 1.2, "height_mm": 2.5}}]
+    wait_js(p, "() => document.querySelector('#assembly-status').dataset.status")
+    assert p.inner_text("#assembly-status") == "queued, 0 %"  # this server runs no worker
+
+
+def test_a_done_assembly_shows_its_metrics_sections_3d_view_and_bundle(big_site, page, tmp_path):
+    from sandgen.catalog.db import engine_for, session_scope
+    from sandgen.catalog.models import Assembly
+    from web_helpers import pixel_std, placed_assembly_bundle
+
+    bundle = big_site.settings.bundles_dir / "placed.zip"
+    metrics = placed_assembly_bundle(bundle)
+    with session_scope(big_site.settings) as s:
+        row = Assembly(status="done", progress=1.0, params={}, metrics=metrics, bundle_path=str(bundle))
+        s.add(row)
+        s.flush()
+        assembly_id = row.id
+    engine_for(big_site.settings.catalog_url).dispose()
+    p = page.page
+    p.goto(f"{big_site.url}/#/assembly/{assembly_id}")
+    wait_js(p, "() => document.querySelector('#assembly-viewer').dataset.state === 'ready'")
+    assert p.inner_text("#assembly-status") == "done, 100 %"
+    assert p.inner_text("#assembly-metrics td[data-key=porosity]") == f"{metrics['porosity']:.3f}"
+    assert p.inner_text("#assembly-metrics td[data-key=CN]") == f"{metrics['CN']:.2f}"
+    assert p.eval_on_selector_all("#sections img", "els => els.map(e => e.naturalWidth > 0)") == [True] * 3
+    assert pixel_std(p.locator("#assembly-viewer canvas").screenshot()) > 5
+    assert p.inner_text("#assembly-viewer-note") == f"3D view: all {metrics['grains']} grains."
+    with p.expect_download() as download:
+        p.click("#bundle-download")
+    path = tmp_path / "bundle.zip"
+    download.value.save_as(path)
+    assert path.read_bytes() == bundle.read_bytes()
