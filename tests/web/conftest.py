@@ -15,7 +15,7 @@ import pytest
 
 from sandgen.config import Settings
 from services.api.server import ApiServer
-from web_helpers import CHROMIUM_ARGS, fill_catalog, real_grains, require_chromium
+from web_helpers import BIG_CATALOG, CHROMIUM_ARGS, fill_catalog, real_grains, require_chromium
 
 
 @pytest.fixture(scope="session")
@@ -89,9 +89,6 @@ def site(tmp_path_factory, tiny_model_dir):
     engine_for(settings.catalog_url).dispose()
     with ApiServer(settings, log_path=data / "api.log") as server:
         yield Site(server.url, settings, token, server)
-
-
-BIG_CATALOG = 50_000
 
 
 @pytest.fixture(scope="module")

@@ -1,6 +1,6 @@
-"""Time to the first grid of the browse page over a 50,000-grain catalog (embedded SQLite), measured
-in the browser: the `first-grid` performance mark against the navigation start. Figures go to
-out/web/load_time.json.
+"""The page over a 50,000-grain catalog (embedded SQLite, no worker): the time to the first grid,
+measured in the browser (the `first-grid` performance mark against the navigation start; figures in
+out/web/load_time.json), the pager, the assembly form and the page of a done assembly.
 """
 
 from __future__ import annotations
@@ -8,9 +8,8 @@ from __future__ import annotations
 import json
 import statistics
 
-from web_helpers import SHOTS, wait_js
+from web_helpers import BIG_CATALOG, SHOTS, wait_js
 
-GRAINS = 50_000
 LOADS = 3
 LIMIT_MS = 1000.0
 
@@ -32,6 +31,12 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
         loads.append(p.evaluate(TIMING))
         # the charts' requests end before the next load, which then has the server to itself
         wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")
+    first = [load["first_grid_ms"] for load in loads]
+    result = {"grains": BIG_CATALOG, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
+              "first_grid_ms_median": statistics.median(first)}
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result))
     assert "of 50,000" in p.inner_text("#grid-count")
     assert all(load["cards"] == 48 for load in loads)
     # the pager walks the cursor of GET /grains: the next 48 in D order, then back
@@ -46,12 +51,6 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
             assert len(second) == 48 and not {i for i, _ in second} & {i for i, _ in first_page}
             assert min(d for _, d in second) >= max(d for _, d in first_page)
     assert p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])") == first_page
-    first = [load["first_grid_ms"] for load in loads]
-    result = {"grains": GRAINS, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
-              "first_grid_ms_median": statistics.median(first)}
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result))
     assert max(first) < LIMIT_MS, result
 
 

@@ -12,6 +12,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 #: Screenshots of the browser tests (out/ is not committed; docs/img holds the README's copies).
 SHOTS = ROOT / "out" / "web"
+#: Grains of the catalog the load time is measured on.
+BIG_CATALOG = 50_000
 INSTALL = "apt-get update && apt-get install -y chromium"
 #: Headless, offline, no GPU: WebGL runs on SwiftShader (software).
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
