@@ -5,7 +5,9 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from services.api.schemas import _utc
 
 
 class SizeRange(BaseModel):
@@ -65,10 +67,10 @@ class AssemblyRequest(BaseModel):
 
 
 class AssemblyOut(BaseModel):
-    """An assembly: status (queued, waiting_for_grains, running, done, failed), progress 0..1, metrics."""
+    """An assembly: status (queued, waiting_for_grains, running, done, failed, cancelled), progress 0..1, metrics."""
 
     id: str
-    status: Literal["queued", "waiting_for_grains", "running", "done", "failed"]
+    status: Literal["queued", "waiting_for_grains", "running", "done", "failed", "cancelled"]
     progress: float
     params: dict
     metrics: dict | None = None
@@ -78,3 +80,5 @@ class AssemblyOut(BaseModel):
     updated_at: datetime
     url: str
     bundle_url: str | None = None
+
+    _utc = field_validator("created_at", "updated_at")(lambda cls, v: _utc(v))

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated, Iterator
 
-from fastapi import Depends, HTTPException, Query, Request
+from fastapi import Depends, HTTPException, Path, Query, Request
+from pydantic import AfterValidator
 from sqlalchemy.orm import Session
 
 from sandgen.catalog.queries import FilterError, GrainFilter, parse_cfe
 from sandgen.config import Settings
+from services.api.schemas import printable
 
 
 def get_settings(request: Request) -> Settings:
@@ -46,9 +48,9 @@ def grain_filter(
     f_max: Annotated[float | None, Query(ge=0, le=1)] = None,
     e_min: Annotated[float | None, Query(ge=0, le=1)] = None,
     e_max: Annotated[float | None, Query(ge=0, le=1)] = None,
-    cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP)] = None,
-    model: Annotated[str | None, Query(max_length=128, description="Model version.")] = None,
-    job: Annotated[str | None, Query(max_length=36, description="Generation job id.")] = None,
+    cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP), AfterValidator(printable)] = None,
+    model: Annotated[str | None, Query(max_length=128, description="Model version."), AfterValidator(printable)] = None,
+    job: Annotated[str | None, Query(max_length=36, description="Generation job id."), AfterValidator(printable)] = None,
 ) -> GrainFilter:
     """The grain filter of a query string; 422 for inverted ranges or a malformed cfe."""
     bounds = dict(c_min=c_min, c_max=c_max, f_min=f_min, f_max=f_max, e_min=e_min, e_max=e_max)
@@ -66,6 +68,13 @@ def grain_filter(
     except FilterError as exc:
         raise unprocessable("cfe" if cfe is not None and exc.field[0] != "d" else exc.field, str(exc)) from None
 
+
+def _path_id(what: str):
+    return Annotated[str, Path(max_length=64, description=f"The {what}'s id (a UUID)."), AfterValidator(printable)]
+
+
+#: Path ids: control characters are a 422; an id that is no UUID is looked up nowhere (a 404).
+GrainId, JobId, AssemblyId = _path_id("grain"), _path_id("job"), _path_id("assembly")
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 SessionDep = Annotated[Session, Depends(get_session)]

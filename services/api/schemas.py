@@ -3,15 +3,29 @@
 from __future__ import annotations
 
 from datetime import datetime, timezone
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import AfterValidator, AwareDatetime, BaseModel, ConfigDict, Field, field_validator
 
 from sandgen.config import MAX_GENERATE_N
 
 MAX_STEPS = 1000
 #: The samplers of sandgen.model.samplers.SAMPLERS (a test keeps the two equal).
 SamplerName = Literal["ancestral", "respaced", "ddim"]
+
+
+def printable(value: str | None) -> str | None:
+    """A text value without control characters (NUL included) or lone surrogates (ValueError)."""
+    if value is not None:
+        for ch in value:
+            code = ord(ch)
+            if code < 0x20 or 0x7F <= code < 0xA0 or 0xD800 <= code < 0xE000:
+                raise ValueError("must not contain control characters or lone surrogates")
+    return value
+
+
+#: A request's free text: printable characters only (a NUL reaching PostgreSQL is a 500).
+Text = Annotated[str, AfterValidator(printable)]
 
 
 def _utc(value: datetime | None) -> datetime | None:
@@ -31,7 +45,7 @@ class GenerateRequest(BaseModel):
     steps: int | None = Field(default=None, ge=1, le=MAX_STEPS, description="Denoising steps (model default when omitted).")
     sampler: SamplerName | None = Field(default=None, description="Sampler (model default when omitted).")
     backend: Literal["onnx", "torch"] | None = Field(default=None, description="Inference backend (default onnx).")
-    model: str | None = Field(default=None, max_length=128, description="Model name (default: the served model).")
+    model: Text | None = Field(default=None, max_length=128, description="Model name (default: the served model).")
 
 
 class BatchCounts(BaseModel):
@@ -45,7 +59,7 @@ class JobOut(BaseModel):
 
     id: str
     kind: str
-    status: Literal["queued", "running", "done", "failed"]
+    status: Literal["queued", "running", "done", "failed", "cancelled"]
     model_version: str
     params: dict
     n_requested: int

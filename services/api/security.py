@@ -36,6 +36,8 @@ KEY_HEADER = "X-API-Key"
 DB_RETRY_AFTER_S = 5
 #: Paths never keyed (probes and the API's own documents).
 OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs", "/docs/oauth2-redirect", "/redoc")
+#: Routes of owned objects: they check their viewer against the owner themselves (viewer_key).
+OWNED_PREFIXES = ("/jobs/", "/assemblies/")
 
 api_key_header = APIKeyHeader(name=KEY_HEADER, auto_error=False,
                               description="API key (`sandgen keys create`); required on mutating routes in service mode.")
@@ -45,7 +47,7 @@ def _settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
-def _check(request: Request, session: Session, token: str | None, scope: str) -> ApiKey | None:
+def _check(request: Request, session: Session, token: str | None, scope: str | None) -> ApiKey | None:
     """Authenticate `token` for `scope` and count the request against the key's rate limit."""
     settings = _settings(request)
     try:
@@ -90,7 +92,17 @@ def require_key(scope: str) -> Callable[..., ApiKey | None]:
     return dependency
 
 
+def viewer_key(request: Request, session: Annotated[Session, Depends(get_session)],
+               token: Annotated[str | None, Depends(api_key_header)]) -> ApiKey | None:
+    """Dependency of the routes of owned objects (jobs, assemblies): any live key, checked against
+    the object's owner by the route (sandgen.security.owners.may_act_on). None when keys are not required."""
+    if not policy.keys_required(_settings(request)):
+        return None
+    return _check(request, session, token, None)
+
+
 GenerateKey = Annotated[ApiKey | None, Depends(require_key("generate"))]
+ViewerKey = Annotated[ApiKey | None, Depends(viewer_key)]
 AssembleKey = Annotated[ApiKey | None, Depends(require_key("assemble"))]
 AdminKey = Annotated[ApiKey | None, Depends(require_key("admin"))]
 
@@ -102,7 +114,9 @@ def read_access(request: Request) -> None:
     are checked by their own `require_key` dependency.
     """
     settings = _settings(request)
-    if request.method not in ("GET", "HEAD") or request.url.path in OPEN_PATHS or not policy.reads_keyed(settings):
+    path = request.url.path
+    if (request.method not in ("GET", "HEAD") or path in OPEN_PATHS or path.startswith(OWNED_PREFIXES)
+            or not policy.reads_keyed(settings)):
         return
     with request.app.state.sessionmaker() as session:
         _check(request, session, request.headers.get(KEY_HEADER), "read")

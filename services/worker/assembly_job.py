@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import json
 import logging
-import math
+from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -20,6 +20,7 @@ from sandgen.assembly.catalog_source import (
     filters_from_params,
     grain_filter,
 )
+from sandgen.assembly import deficit
 from sandgen.assembly.deposition import DepositionError
 from sandgen.assembly.selection import Filters, choose, expected_count
 from sandgen.jsonio import to_json
@@ -33,26 +34,111 @@ MAX_ATTEMPTS = 3  # runs of one assembly (a worker killed mid-pour leaves it run
 STALE_RUNNING_S = 1800.0  # a running assembly not updated for this long was lost with its worker
 
 
-def generation_size(deficit: int, match_fraction: float, limit: int) -> int:
-    """Grains to generate so that about `deficit` of them match (generated grains are filtered)."""
-    frac = min(1.0, max(match_fraction, 1e-3))
-    return int(min(limit, max(deficit, math.ceil(1.2 * deficit / frac))))
+@dataclass(frozen=True)
+class DeficitPlan:
+    """What an assembly lacks and what it would generate: grains matching now, about needed, the
+    expected match fraction of new grains (and its basis), and the grains one job would make."""
+
+    have: int
+    needed: int
+    fraction: float
+    basis: str
+    n_generate: int
+
+    @property
+    def deficit(self) -> int:
+        return max(0, self.needed - self.have)
+
+    @property
+    def impossible(self) -> bool:
+        """True when the model practically never makes grains of the range (judged from its statistics)."""
+        return self.n_generate > 0 and self.basis != "unknown" and self.fraction < deficit.MIN_MATCH_FRACTION
 
 
-def request_grains(session, settings, assembly, deficit: int, filters: Filters) -> tuple[str, int]:
-    """Create a generation job for the deficit with the catalog's job API (flushed, not committed,
-    not yet submitted). Returns (job id, grains asked for)."""
+def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate:
+    """Expected fraction of the default model's new grains that match the filters (sandgen.assembly.deficit)."""
+    from sqlalchemy import func, select
+
     from sandgen.catalog import queries
     from sandgen.catalog.models import Grain
+    from sandgen.model.card import read_card
 
+    flt = grain_filter(filters)
+    try:
+        card = read_card(settings.resolve_model(None))
+    except ValueError:
+        card = {}
+    version = card.get("version")
+    if version:
+        own = session.execute(select(func.count()).select_from(Grain).where(Grain.model_version == version)).scalar_one()
+        if own >= deficit.CATALOG_SAMPLE_MIN:
+            matching = queries.count_grains(session, replace(flt, model=version))
+            return deficit.MatchEstimate(matching / own, "catalog")
+    stats = deficit.card_statistics(card)
+    if stats is not None:
+        return deficit.MatchEstimate(deficit.fraction_from_statistics(stats[0], filters), stats[1])
     total = session.query(Grain).count()
-    matching = queries.count_grains(session, grain_filter(filters))
-    n = generation_size(deficit, matching / total if total else 0.05, settings.sandgen_max_generate)
+    matching = queries.count_grains(session, flt) if total else 0
+    if matching:
+        return deficit.MatchEstimate(matching / total, "catalog:all")
+    return deficit.MatchEstimate(1.0, "unknown")
+
+
+def plan_deficit(session, settings, filters: Filters, container, have: int | None = None,
+                 mean_volume: float | None = None) -> DeficitPlan:
+    """The grains an assembly lacks and the size of the generation job that would cover them.
+
+    `have` and `mean_volume` (mm^3) of the matching catalog grains are counted when not given.
+    """
+    from sqlalchemy import func, select
+
+    from sandgen.catalog.models import Grain
+    from sandgen.catalog.queries import where
+
+    if have is None:
+        have, mean_volume = session.execute(
+            where(select(func.count(), func.avg(Grain.volume)), grain_filter(filters))).one()
+    if not have or not mean_volume:
+        mean_volume = estimated_volume(session, filters)
+    needed = expected_count(container.volume_mm3, float(mean_volume))
+    if have >= needed:
+        return DeficitPlan(have, needed, 1.0, "catalog", 0)
+    est = match_estimate(session, settings, filters)
+    n = deficit.generation_size(needed - have, est.fraction, settings.sandgen_max_generate)
+    return DeficitPlan(have, needed, est.fraction, est.basis, n)
+
+
+def assembly_owner(session, assembly_id: str):
+    """The ApiKey row that queued an assembly, or None (made without a key)."""
+    from sandgen.catalog.models import ApiKey, AssemblyOwner
+
+    owner = session.get(AssemblyOwner, assembly_id)
+    return session.get(ApiKey, owner.api_key_id) if owner is not None else None
+
+
+def request_grains(session, settings, assembly, plan: DeficitPlan) -> tuple[str, int]:
+    """Create the generation job of a deficit plan, owned by the assembly's key and counted against
+    its queued-grain cap (flushed, not committed, not yet submitted). Returns (job id, grains asked for).
+
+    Raises
+    ------
+    QuotaError when the owner's cap cannot take the job; ValueError when there is no model.
+    """
+    from sandgen.catalog.models import JobOwner
+    from sandgen.security.quota import check_room
+
+    n = plan.n_generate
+    owner = assembly_owner(session, assembly.id)
+    if owner is not None:  # checked before the job exists, so a refusal leaves nothing to roll back
+        check_room(session, owner, n, settings.sandgen_max_queued_grains)
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
     params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
               "for_assembly": assembly.id}
     job = create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
-                                           settings.sandgen_batch_size)
+                                      settings.sandgen_batch_size)
+    if owner is not None:
+        session.add(JobOwner(job_id=job.id, api_key_id=owner.id))
+        session.flush()
     return job.id, n
 
 
@@ -74,12 +160,13 @@ def _prepare(s, settings, assembly_id: str) -> dict:
 
     Returns {"status": ..., and for a pour: "params", "filters", "container", "ids"/"volumes"}.
     """
-    from sandgen.catalog.models import Assembly, Job, utcnow
+    from sandgen.catalog.models import FINAL_STATUSES, Assembly, Job, utcnow
+    from sandgen.security.quota import QuotaError
 
     a = s.get(Assembly, assembly_id)
     if a is None:
         raise LookupError(f"no assembly {assembly_id}")
-    if a.status in ("done", "failed"):
+    if a.status in FINAL_STATUSES:
         return {"status": a.status}
 
     def fail(reason: str) -> dict:
@@ -98,8 +185,8 @@ def _prepare(s, settings, assembly_id: str) -> dict:
         return fail(f"invalid request: {exc}")
     if a.status == "waiting_for_grains" and a.generation_job_id is not None:
         job = s.get(Job, a.generation_job_id)
-        if job is not None and job.status == "failed":
-            return fail(f"generation job {job.id} failed: {job.error}")
+        if job is not None and job.status in ("failed", "cancelled"):
+            return fail(f"generation job {job.id} {job.status}: {job.error}")
         if job is not None and job.status != "done":
             return {"status": a.status}
     out = {"params": params, "filters": filters, "container": container}
@@ -109,15 +196,20 @@ def _prepare(s, settings, assembly_id: str) -> dict:
     else:
         ids, volumes = catalog_candidates(s, filters)
         # As many as the container is expected to take (the pool draws up to pool_size of them).
-        mean_volume = float(volumes.mean()) if len(ids) else estimated_volume(s, filters)
-        needed = expected_count(container.volume_mm3, mean_volume)
-        if len(ids) < needed:
+        plan = plan_deficit(s, settings, filters, container, len(ids), float(volumes.mean()) if len(ids) else None)
+        needed = plan.needed
+        if plan.deficit:
             rounds = int(params.get("generation_rounds", 0))
             if rounds >= MAX_GENERATION_ROUNDS:
                 return fail(f"only {len(ids)} catalog grains match the filters after {rounds} generation "
                             f"rounds; about {needed} are needed")
+            if plan.impossible:
+                return fail(f"only {len(ids)} catalog grains match the filters (about {needed} needed) and the "
+                            f"model makes such grains too rarely (expected fraction {plan.fraction:.2g})")
             try:
-                job_id, n = request_grains(s, settings, a, needed - len(ids), filters)
+                job_id, n = request_grains(s, settings, a, plan)
+            except QuotaError as exc:
+                return fail(f"the {plan.n_generate} grains this assembly lacks cannot be queued: {exc}")
             except ValueError as exc:  # no model to generate with
                 return fail(f"only {len(ids)} catalog grains match the filters (about {needed} needed) "
                             f"and no grains can be generated: {exc}")
@@ -157,6 +249,10 @@ def run_assembly(assembly_id: str, settings) -> str:
     def record(status: str, error: str | None = None, metrics: dict | None = None, path: Path | None = None):
         with session_scope(settings) as s:
             a = s.get(Assembly, assembly_id)
+            if a.status == "cancelled":  # cancelled while it poured: the result is dropped
+                if path is not None:
+                    path.unlink(missing_ok=True)
+                return a.status
             a.status, a.error, a.metrics, a.updated_at = status, error, metrics, utcnow()
             if status == "done":
                 a.progress, a.bundle_path = 1.0, str(path)

@@ -54,7 +54,7 @@ def _run_ready_assemblies(settings: Settings) -> bool:
     """Run every assembly that is queued or whose grains are ready; True when one ran."""
     from sandgen.catalog import jobs
     from sandgen.catalog.db import session_scope
-    from sandgen.catalog.models import Assembly, utcnow
+    from sandgen.catalog.models import FINAL_STATUSES, Assembly, utcnow
 
     with session_scope(settings) as s:
         ready = jobs.assemblies_ready(s)
@@ -67,7 +67,7 @@ def _run_ready_assemblies(settings: Settings) -> bool:
             log.warning("assembly %s failed: %s", assembly_id, exc)
             with session_scope(settings) as s:
                 a = s.get(Assembly, assembly_id)
-                if a is not None and a.status not in ("done", "failed"):
+                if a is not None and a.status not in FINAL_STATUSES:
                     a.status, a.error, a.updated_at = "failed", f"{type(exc).__name__}: {exc}"[:4000], utcnow()
     return bool(ready)
 

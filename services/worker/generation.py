@@ -15,7 +15,7 @@ from sqlalchemy.exc import IntegrityError
 
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
-from sandgen.catalog.models import Job
+from sandgen.catalog.models import FINAL_STATUSES, Job
 from sandgen.config import Settings
 
 WORKER_NAME = f"{socket.gethostname()}:{os.getpid()}"
@@ -87,4 +87,4 @@ def job_finished(settings: Settings, job_id: str) -> bool:
     """True when the job is done or failed."""
     with session_scope(settings) as s:
         job = s.get(Job, job_id)
-        return job is not None and job.status in ("done", "failed")
+        return job is not None and job.status in FINAL_STATUSES

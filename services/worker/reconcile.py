@@ -25,7 +25,7 @@ from datetime import timedelta
 from sqlalchemy import select
 
 from sandgen.catalog.db import session_scope
-from sandgen.catalog.models import Job, JobBatch
+from sandgen.catalog.models import FINAL_STATUSES, Job, JobBatch
 from sandgen.config import Settings
 
 log = logging.getLogger("sandgen.reconcile")
@@ -111,7 +111,7 @@ def unfinished_work(settings: Settings) -> set[WorkKey]:
             .where(JobBatch.status.in_(("pending", "running")), Job.status.in_(("queued", "running")))
         ).all()
         released = select(Assembly.id).join(Job, Job.id == Assembly.generation_job_id).where(
-            Assembly.status == "waiting_for_grains", Job.status.in_(("done", "failed")))
+            Assembly.status == "waiting_for_grains", Job.status.in_(FINAL_STATUSES))
         lost = select(Assembly.id).where(Assembly.status == "running",
                                          Assembly.updated_at < utcnow() - timedelta(seconds=STALE_RUNNING_S))
         queued = select(Assembly.id).where(Assembly.status == "queued")

@@ -111,9 +111,16 @@ def test_failed_pour_is_a_failed_assembly_with_reason(client, settings, make_gra
 
 
 def test_reference_source_needs_a_server_folder(client, settings):
+    from sandgen.catalog.db import session_scope
+    from sandgen.catalog.models import Assembly
     from services.worker.assembly_job import run_assembly
 
-    aid = client.post("/assemblies", json={"source": "reference"}).json()["id"]
+    r = client.post("/assemblies", json={"source": "reference"})  # refused when it arrives
+    assert r.status_code == 422 and "SANDGEN_REFERENCE_DIR" in r.text
+    with session_scope(settings) as s:  # one stored before the folder went away fails with the reason
+        s.add(a := Assembly(status="queued", progress=0.0, params={"source": "reference"}))
+        s.flush()
+        aid = a.id
     assert run_assembly(aid, settings) == "failed"
     assert "SANDGEN_REFERENCE_DIR" in client.get(f"/assemblies/{aid}").json()["error"]
 

@@ -166,7 +166,8 @@ def test_lost_database_gives_503_fast_never_a_hang(tmp_path, tiny_model_dir, red
                          sandgen_require_keys=False)  # service mode: the API starts without its database
     with TestClient(create_app(settings)) as client:
         for method, path, kw in [("get", "/grains", {}), ("get", "/stats", {}),
-                                 ("post", "/grains:generate", {"json": {"n": 1}}), ("get", "/jobs/x", {})]:
+                                 ("post", "/grains:generate", {"json": {"n": 1}}),
+                                 ("get", "/jobs/00000000-0000-4000-8000-000000000000", {})]:
             t0 = time.monotonic()
             r = getattr(client, method)(path, **kw)
             assert r.status_code == 503, (path, r.text)

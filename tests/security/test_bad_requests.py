@@ -54,7 +54,8 @@ BAD = [
     ("get", "/grains/{gid}/mesh", {"params": {"format": "../../x"}}, 422, "stl"),
     ("get", "/grains/..%2F..%2Fetc%2Fpasswd/mesh", {}, 404, "Not Found"),  # no route takes a path
     ("get", "/grains/%2e%2e%2fcatalog.sqlite", {}, 404, "Not Found"),
-    ("get", "/grains/{gid}%00", {}, 404, "no grain"),
+    ("get", "/grains/{gid}%00", {}, 422, "control characters"),
+    ("get", "/grains/{gid}x", {}, 404, "no grain"),  # not a UUID: looked up nowhere
     ("get", "/jobs/../../etc/passwd", {}, 404, ""),
     ("get", "/assemblies/..%2F..%2Fetc%2Fpasswd/bundle", {}, 404, "Not Found"),
     ("get", "/assemblies/..%2Fbundles/bundle", {}, 404, ""),

@@ -1,16 +1,28 @@
-"""HTTP routes of granular assemblies: POST /assemblies, GET /assemblies/{id}, GET /assemblies/{id}/bundle."""
+"""HTTP routes of granular assemblies: POST /assemblies, GET /assemblies/{id}, its bundle, and cancel.
+
+An assembly is visible to the key that queued it and to `admin` keys (to anyone when keys are not
+required); others get the same 404 as for a missing assembly.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, HTTPException, Request, Response
 from fastapi.responses import FileResponse, JSONResponse
-from sandgen.catalog.models import Assembly
+from sqlalchemy.orm import Session
 
+from sandgen.assembly.catalog_source import container_from_params, filters_from_params
+from sandgen.catalog import jobs
+from sandgen.catalog.models import Assembly, is_row_id
+from sandgen.config import Settings
+from sandgen.security import policy
+from sandgen.security.owners import assembly_owner_id, may_act_on, record_assembly_owner
+from sandgen.security.quota import room_left
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
-from services.api.deps import DispatcherDep, SessionDep
-from services.api.security import AssembleKey
+from services.api.deps import AssemblyId, DispatcherDep, SessionDep, SettingsDep, unprocessable
+from services.api.security import AssembleKey, ViewerKey
+from services.worker.assembly_job import MAX_GENERATION_ROUNDS, plan_deficit
 
 router = APIRouter(tags=["assemblies"])
 
@@ -26,14 +38,49 @@ def assembly_out(a: Assembly, request: Request) -> AssemblyOut:
     )
 
 
+def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest, key) -> None:
+    """Refuse up front what the job would fail on or what would overrun the key's queued-grain cap:
+    422 for a reference source the server lacks or a range the model (practically) never makes,
+    429 when the expected deficit exceeds the grains the key may still queue."""
+    if body.source == "reference":
+        ref = settings.sandgen_reference_dir
+        if ref is None or not Path(ref).is_dir():
+            raise unprocessable("source", "source 'reference' needs SANDGEN_REFERENCE_DIR (a grain folder) on "
+                                "this server, which has none", "body")
+        return
+    params = body.model_dump(mode="json")
+    plan = plan_deficit(session, settings, filters_from_params(params), container_from_params(params))
+    if not plan.n_generate:
+        return
+    if plan.impossible:
+        raise unprocessable("size", f"about {plan.deficit} more grains are needed, but the model makes grains of "
+                            f"this size and shape too rarely (expected fraction {plan.fraction:.2g}, "
+                            f"judged from {plan.basis})", "body")
+    if plan.fraction * plan.n_generate * MAX_GENERATION_ROUNDS < plan.deficit:
+        raise unprocessable("size", f"about {plan.deficit} more grains are needed; at an expected match fraction "
+                            f"of {plan.fraction:.2g} that is more than {MAX_GENERATION_ROUNDS} generation jobs "
+                            f"of {settings.sandgen_max_generate} grains would make", "body")
+    if key is not None:
+        queued, cap = room_left(session, key, settings.sandgen_max_queued_grains)
+        if queued + plan.n_generate > cap:
+            raise HTTPException(status_code=429, detail=(
+                f"this assembly lacks about {plan.deficit} grains, so {plan.n_generate} would be generated; "
+                f"this API key has {queued} grains queued and a cap of {cap}: wait for its jobs to finish "
+                f"or ask for a smaller assembly"))
+
+
 @router.post("/assemblies", status_code=202, response_model=AssemblyOut, operation_id="create_assembly",
-             responses={422: {"description": "Invalid request"}})
+             responses={422: {"description": "Invalid request, or grains the model cannot make"}})
 def create_assembly(body: AssemblyRequest, request: Request, response: Response, session: SessionDep,
-                    dispatcher: DispatcherDep, key: AssembleKey) -> AssemblyOut:
+                    settings: SettingsDep, dispatcher: DispatcherDep, key: AssembleKey) -> AssemblyOut:
     """Queue an assembly (202): grains matching the size and shape ranges are poured into the
-    container; grains the catalog lacks are generated first. Poll the returned URL."""
+    container; grains the catalog lacks are generated first (counted against the key's queued-grain
+    cap). Poll the returned URL."""
+    _check_feasible(session, settings, body, key)
     a = Assembly(status="queued", progress=0.0, params=body.model_dump(mode="json"))
     session.add(a)
+    session.flush()
+    record_assembly_owner(session, a.id, key)
     session.commit()
     dispatcher.submit_assembly(a.id)
     out = assembly_out(a, request)
@@ -41,27 +88,55 @@ def create_assembly(body: AssemblyRequest, request: Request, response: Response,
     return out
 
 
+def _visible(session: Session, assembly_id: str, key, settings: Settings) -> Assembly | None:
+    a = session.get(Assembly, assembly_id) if is_row_id(assembly_id) else None
+    if a is None or not may_act_on(key, assembly_owner_id(session, assembly_id), policy.keys_required(settings)):
+        return None
+    return a
+
+
+def _none() -> JSONResponse:
+    return JSONResponse({"detail": "no such assembly"}, status_code=404)
+
+
 @router.get("/assemblies/{assembly_id}", response_model=AssemblyOut, name="get_assembly",
-            operation_id="get_assembly", responses={404: {"description": "No such assembly"}})
-def get_assembly(assembly_id: str, request: Request, session: SessionDep):
+            operation_id="get_assembly", responses={404: {"description": "No such assembly (or not this key's)"}})
+def get_assembly(assembly_id: AssemblyId, request: Request, session: SessionDep, settings: SettingsDep,
+                 key: ViewerKey):
     """Status, progress, metrics (when done) and error (when failed) of an assembly."""
-    a = session.get(Assembly, assembly_id)
-    if a is None:
-        return JSONResponse({"detail": f"no assembly {assembly_id}"}, status_code=404)
-    return assembly_out(a, request)
+    a = _visible(session, assembly_id, key, settings)
+    return assembly_out(a, request) if a is not None else _none()
 
 
 @router.get("/assemblies/{assembly_id}/bundle", name="get_assembly_bundle", operation_id="get_assembly_bundle",
             response_class=FileResponse,
             responses={200: {"content": {"application/zip": {}}, "description": "The bundle zip"},
-                       404: {"description": "No such assembly"},
+                       404: {"description": "No such assembly (or not this key's)"},
                        409: {"description": "The assembly is not done (yet)"}})
-def get_assembly_bundle(assembly_id: str, session: SessionDep):
+def get_assembly_bundle(assembly_id: AssemblyId, session: SessionDep, settings: SettingsDep, key: ViewerKey):
     """The bundle zip of a done assembly (409 while it is not done, or when it failed)."""
-    a = session.get(Assembly, assembly_id)
+    a = _visible(session, assembly_id, key, settings)
     if a is None:
-        return JSONResponse({"detail": f"no assembly {assembly_id}"}, status_code=404)
+        return _none()
     if a.status != "done" or not a.bundle_path or not Path(a.bundle_path).is_file():
         detail = f"assembly {assembly_id} is {a.status}" + (f": {a.error}" if a.error else "")
         return JSONResponse({"detail": detail}, status_code=409)
     return FileResponse(a.bundle_path, media_type="application/zip", filename=f"assembly-{assembly_id}.zip")
+
+
+@router.post("/assemblies/{assembly_id}:cancel", response_model=AssemblyOut, operation_id="cancel_assembly",
+             responses={404: {"description": "No such assembly (or not this key's)"},
+                        409: {"description": "The assembly has already finished"}})
+def cancel_assembly(assembly_id: AssemblyId, request: Request, session: SessionDep, settings: SettingsDep,
+                    key: ViewerKey):
+    """Cancel an unfinished assembly (its owner's key or an admin key) and the generation job it waits
+    for; grains already stored stay, and the job's grains no longer count as queued."""
+    if _visible(session, assembly_id, key, settings) is None:
+        return _none()
+    try:
+        a = jobs.cancel_assembly(session, assembly_id, "cancelled on request")
+    except jobs.NotCancellable as exc:
+        session.rollback()
+        return JSONResponse({"detail": str(exc)}, status_code=409)
+    session.commit()
+    return assembly_out(a, request)

@@ -11,8 +11,9 @@ from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse
 
 from sandgen.catalog import queries
+from sandgen.catalog.models import is_row_id
 from sandgen.catalog.queries import MAX_PAGE, FilterError
-from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
+from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
 from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
 from services.api.security import GenerateKey, claim_grains
@@ -95,11 +96,11 @@ def list_grains(
 
 @router.get("/grains/{grain_id}", response_model=GrainOut, operation_id="get_grain",
             responses={404: {"description": "No such grain"}})
-def get_grain(grain_id: str, request: Request, session: SessionDep):
+def get_grain(grain_id: GrainId, request: Request, session: SessionDep):
     """One grain's measures and provenance."""
-    grain = queries.get_grain(session, grain_id)
+    grain = queries.get_grain(session, grain_id) if is_row_id(grain_id) else None
     if grain is None:
-        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+        return JSONResponse({"detail": "no grain with this id"}, status_code=404)
     return grain_out(grain, mesh_url_template(request))
 
 
@@ -108,15 +109,15 @@ def get_grain(grain_id: str, request: Request, session: SessionDep):
             responses={200: {"content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
                              "description": "The mesh file, mm."},
                        404: {"description": "No such grain"}})
-def grain_mesh(grain_id: str, session: SessionDep,
+def grain_mesh(grain_id: GrainId, session: SessionDep,
                format: Annotated[Literal["stl", "ply", "obj"], Query(description="Mesh file format.")] = "stl"):
     """The grain's mesh in mm (binary STL, binary PLY or OBJ)."""
     from sandgen.catalog.storage import decode_mesh
     from sandgen.geometry.io import mesh_bytes
 
-    grain = queries.get_grain(session, grain_id, with_mesh=True)
+    grain = queries.get_grain(session, grain_id, with_mesh=True) if is_row_id(grain_id) else None
     if grain is None:
-        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+        return JSONResponse({"detail": "no grain with this id"}, status_code=404)
     vertices, faces = decode_mesh(grain.mesh)
     return Response(mesh_bytes(vertices, faces, format), media_type="application/octet-stream",
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}.{format}"'})

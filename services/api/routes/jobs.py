@@ -1,4 +1,8 @@
-"""Job routes: the status and progress of a generation job."""
+"""Job routes: the status and progress of a generation job, and its cancellation.
+
+A job is visible to the key that queued it (an assembly's deficit job: the assembly's key) and to
+`admin` keys; to anyone when keys are not required. Others get the same 404 as for a missing job.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +10,13 @@ from fastapi import APIRouter, Request
 from fastapi.responses import JSONResponse
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Job
-from services.api.deps import SessionDep
+from sandgen.catalog import jobs
+from sandgen.catalog.models import Job, is_row_id
+from sandgen.security import policy
+from sandgen.security.owners import job_owner_id, may_act_on
+from services.api.deps import DispatcherDep, JobId, SessionDep, SettingsDep
 from services.api.schemas import BatchCounts, JobOut
+from services.api.security import ViewerKey
 
 router = APIRouter(tags=["jobs"])
 
@@ -26,11 +34,39 @@ def job_out(session: Session, job: Job, request: Request) -> JobOut:
     )
 
 
+def _visible_job(session: Session, job_id: str, key, settings) -> Job | None:
+    job = session.get(Job, job_id) if is_row_id(job_id) else None
+    if job is None or not may_act_on(key, job_owner_id(session, job_id), policy.keys_required(settings)):
+        return None
+    return job
+
+
+def _no_job() -> JSONResponse:
+    return JSONResponse({"detail": "no such job"}, status_code=404)
+
+
 @router.get("/jobs/{job_id}", response_model=JobOut, name="get_job", operation_id="get_job",
-            responses={404: {"description": "No such job"}})
-def get_job(job_id: str, request: Request, session: SessionDep):
-    """Status (queued, running, done, failed), progress (grains done / requested), counts and error."""
-    job = session.get(Job, job_id)
-    if job is None:
-        return JSONResponse({"detail": f"no job {job_id}"}, status_code=404)
+            responses={404: {"description": "No such job (or not this key's)"}})
+def get_job(job_id: JobId, request: Request, session: SessionDep, settings: SettingsDep, key: ViewerKey):
+    """Status (queued, running, done, failed, cancelled), progress (grains done / requested), counts and error."""
+    job = _visible_job(session, job_id, key, settings)
+    return job_out(session, job, request) if job is not None else _no_job()
+
+
+@router.post("/jobs/{job_id}:cancel", response_model=JobOut, operation_id="cancel_job",
+             responses={404: {"description": "No such job (or not this key's)"},
+                        409: {"description": "The job has already finished"}})
+def cancel_job(job_id: JobId, request: Request, session: SessionDep, settings: SettingsDep, key: ViewerKey,
+               dispatcher: DispatcherDep):
+    """Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
+    a running batch finishes and its grains stay, and the job's grains no longer count as queued."""
+    if _visible_job(session, job_id, key, settings) is None:
+        return _no_job()
+    try:
+        job = jobs.cancel_job(session, job_id, "cancelled on request")
+    except jobs.NotCancellable as exc:
+        session.rollback()
+        return JSONResponse({"detail": str(exc)}, status_code=409)
+    session.commit()
+    dispatcher.release_waiting_assemblies(job_id)  # an assembly waiting for it fails with the reason
     return job_out(session, job, request)

@@ -10,7 +10,7 @@ from sqlalchemy import func, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
+from sandgen.catalog.models import FINAL_STATUSES, Assembly, Grain, Job, JobBatch, utcnow
 from sandgen.catalog.storage import encode_mesh
 
 
@@ -71,7 +71,10 @@ def start_batch(session: Session, job_id: str, batch_index: int, worker: str) ->
     batch = session.get(JobBatch, (job_id, batch_index))
     if job is None or batch is None:
         raise LookupError(f"no batch {batch_index} of job {job_id}")
-    if batch.status == "done":
+    if batch.status in ("done", "cancelled"):
+        return None
+    if job.status == "cancelled":  # a batch requeued or redelivered after its job was cancelled
+        batch.status, batch.finished_at = "cancelled", utcnow()
         return None
     now = utcnow()
     batch.status, batch.attempts, batch.worker, batch.started_at, batch.error = (
@@ -93,6 +96,8 @@ def _refresh_job(session: Session, job: Job) -> None:
     job.batches_failed = by.get("failed", (0, 0))[0]
     job.n_done = int(session.execute(select(func.count()).select_from(Grain).where(Grain.job_id == job.id)).scalar_one())
     job.progress = job.n_done / job.n_requested if job.n_requested else 1.0
+    if job.status == "cancelled":  # final: a batch that was running when it was cancelled only adds grains
+        return
     if job.status == "queued" and job.batches_done + job.batches_failed > 0:
         job.status, job.started_at = "running", job.started_at or utcnow()
     if job.batches_done == job.n_batches:
@@ -132,7 +137,11 @@ def fail_batch(session: Session, job_id: str, batch_index: int, error: str, fina
     """Record a batch error; `final` marks it failed for good (no retry left), else pending again."""
     job = _lock_job(session, job_id)
     batch = session.get(JobBatch, (job_id, batch_index))
-    if job is None or batch is None or batch.status == "done":
+    if job is None or batch is None or batch.status in ("done", "cancelled"):
+        return
+    if job.status == "cancelled":
+        batch.status, batch.error, batch.finished_at = "cancelled", error[:4000], utcnow()
+        _refresh_job(session, job)
         return
     batch.status, batch.error = ("failed" if final else "pending"), error[:4000]
     if final:
@@ -172,10 +181,10 @@ def requeue_stale(session: Session, older_than_s: float | None = None) -> list[t
 
 def assemblies_ready(session: Session) -> list[str]:
     """Ids of assemblies to run: queued ones, and those waiting for a generation job that has finished
-    (done: pour; failed: the assembly fails with the job's reason)."""
+    (done: pour; failed or cancelled: the assembly fails with the job's reason)."""
     queued = select(Assembly.id).where(Assembly.status == "queued")
     waiting = (select(Assembly.id).join(Job, Job.id == Assembly.generation_job_id)
-               .where(Assembly.status == "waiting_for_grains", Job.status.in_(("done", "failed"))))
+               .where(Assembly.status == "waiting_for_grains", Job.status.in_(FINAL_STATUSES)))
     return list(session.execute(queued.union(waiting)).scalars().all())
 
 
@@ -199,3 +208,51 @@ def mark_job_failed(session: Session, job_id: str, error: str) -> None:
     if job is not None:
         job.error = error[:4000]
         _refresh_job(session, job)
+
+
+class NotCancellable(Exception):
+    """A job or assembly that has already finished (done, failed or cancelled)."""
+
+
+def cancel_job(session: Session, job_id: str, reason: str) -> Job:
+    """Cancel an unfinished job: its pending batches are dropped, a running batch may still finish and
+    store its grains, and the job's grains no longer count as queued. In the caller's transaction.
+
+    Raises
+    ------
+    LookupError when there is no such job; NotCancellable when it has finished.
+    """
+    job = _lock_job(session, job_id)
+    if job is None:
+        raise LookupError(f"no job {job_id}")
+    if job.status in FINAL_STATUSES:
+        raise NotCancellable(f"job {job_id} is {job.status}")
+    now = utcnow()
+    session.execute(update(JobBatch).where(JobBatch.job_id == job_id, JobBatch.status == "pending")
+                    .values(status="cancelled", finished_at=now))
+    job.status, job.finished_at, job.error = "cancelled", now, reason[:4000]
+    _refresh_job(session, job)
+    return job
+
+
+def cancel_assembly(session: Session, assembly_id: str, reason: str) -> Assembly:
+    """Cancel an unfinished assembly and the unfinished generation job it waits for (caller's transaction).
+
+    A pour already running finishes, but its result is not recorded (the assembly stays cancelled).
+
+    Raises
+    ------
+    LookupError when there is no such assembly; NotCancellable when it has finished.
+    """
+    a = session.execute(select(Assembly).where(Assembly.id == assembly_id).with_for_update()).scalar_one_or_none()
+    if a is None:
+        raise LookupError(f"no assembly {assembly_id}")
+    if a.status in FINAL_STATUSES:
+        raise NotCancellable(f"assembly {assembly_id} is {a.status}")
+    if a.generation_job_id is not None:
+        try:
+            cancel_job(session, a.generation_job_id, f"its assembly {assembly_id} was cancelled")
+        except (LookupError, NotCancellable):
+            pass
+    a.status, a.error, a.updated_at = "cancelled", reason[:4000], utcnow()
+    return a

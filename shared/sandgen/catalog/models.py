@@ -6,6 +6,7 @@ restarted one) can tell which batches are unfinished without asking the broker.
 
 from __future__ import annotations
 
+import re
 import uuid
 from datetime import datetime, timezone
 
@@ -25,14 +26,24 @@ from sqlalchemy import (
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
-JOB_STATUSES = ("queued", "running", "done", "failed")
-BATCH_STATUSES = ("pending", "running", "done", "failed")
-ASSEMBLY_STATUSES = ("queued", "waiting_for_grains", "running", "done", "failed")
+JOB_STATUSES = ("queued", "running", "done", "failed", "cancelled")
+BATCH_STATUSES = ("pending", "running", "done", "failed", "cancelled")
+ASSEMBLY_STATUSES = ("queued", "waiting_for_grains", "running", "done", "failed", "cancelled")
+#: Statuses after which a job or an assembly never changes again.
+FINAL_STATUSES = ("done", "failed", "cancelled")
 
 
 def new_id() -> str:
     """A fresh row id: a UUID4 as 36-character text."""
     return str(uuid.uuid4())
+
+
+_ROW_ID = re.compile(r"[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}")
+
+
+def is_row_id(text: object) -> bool:
+    """True for text shaped like new_id() (lower-case hyphenated UUID): worth looking up."""
+    return isinstance(text, str) and _ROW_ID.fullmatch(text) is not None
 
 
 def utcnow() -> datetime:
@@ -136,7 +147,7 @@ class Assembly(Base):
     updated_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, onupdate=utcnow)
 
 
-# Access control: API keys and the key that queued each generation job.
+# Access control: API keys, the key that queued each generation job or assembly, idempotency keys.
 # A key is shown once, at creation; the catalog keeps only its public prefix (for lookup and listing),
 # a per-key random salt and the HMAC-SHA256 of the key under that salt (see sandgen.security.tokens).
 
@@ -167,4 +178,13 @@ class JobOwner(Base):
     __tablename__ = "job_owners"
 
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id", ondelete="CASCADE"), primary_key=True)
+    api_key_id: Mapped[str] = mapped_column(ForeignKey("api_keys.id", ondelete="CASCADE"), index=True)
+
+
+class AssemblyOwner(Base):
+    """Which key queued an assembly (its deficit generation jobs are that key's too)."""
+
+    __tablename__ = "assembly_owners"
+
+    assembly_id: Mapped[str] = mapped_column(ForeignKey("assemblies.id", ondelete="CASCADE"), primary_key=True)
     api_key_id: Mapped[str] = mapped_column(ForeignKey("api_keys.id", ondelete="CASCADE"), index=True)

@@ -10,7 +10,7 @@ import numpy as np
 from sqlalchemy import Select, and_, func, or_, select
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Grain
+from sandgen.catalog.models import Grain, is_row_id
 
 #: Columns of a grain listing (everything but the mesh), in CSV order.
 LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed",
@@ -126,9 +126,12 @@ def decode_cursor(cursor: str) -> tuple[float, str]:
     try:
         raw = base64.urlsafe_b64decode(cursor + "=" * (-len(cursor) % 4))
         d, grain_id = json.loads(raw)
-        return float(d), str(grain_id)
+        d = float(d)
     except Exception:
-        raise FilterError("cursor is not one returned by this API", "cursor") from None
+        d, grain_id = None, None
+    if d is None or not np.isfinite(d) or not is_row_id(grain_id):
+        raise FilterError("cursor is not one returned by this API", "cursor")
+    return d, grain_id
 
 
 def list_grains(

@@ -116,14 +116,14 @@ def has_scope(row: ApiKey, scope: str) -> bool:
     return scope in row.scopes or "admin" in row.scopes
 
 
-def authenticate(session: Session, token: str | None, scope: str) -> ApiKey:
-    """The live key behind `token`, allowed `scope`.
+def authenticate(session: Session, token: str | None, scope: str | None) -> ApiKey:
+    """The live key behind `token`, allowed `scope` (None: any live key, e.g. the owner of a job).
 
     Raises
     ------
     AuthError 401 when the key is missing, malformed or unknown; 403 when revoked or lacking the scope.
     """
-    if scope not in SCOPES:
+    if scope is not None and scope not in SCOPES:
         raise ValueError(f"unknown scope {scope!r}")
     if not token:
         raise AuthError(401, "an API key is required: send it in the X-API-Key header")
@@ -136,7 +136,7 @@ def authenticate(session: Session, token: str | None, scope: str) -> ApiKey:
         raise AuthError(401, "invalid API key")
     if row.revoked_at is not None:
         raise AuthError(403, "this API key has been revoked")
-    if not has_scope(row, scope):
+    if scope is not None and not has_scope(row, scope):
         raise AuthError(403, f"this API key lacks the '{scope}' scope (it has: {', '.join(row.scopes)})")
     now = utcnow()
     last = _aware(row.last_used_at)

@@ -25,6 +25,23 @@ def queued_grains(session: Session, key_id: str) -> int:
     return int(total)
 
 
+def room_left(session: Session, key: ApiKey, default_cap: int, lock: bool = False) -> tuple[int, int]:
+    """(grains queued by the key now, its cap); `lock` locks the key's row first (PostgreSQL)."""
+    if lock:
+        session.execute(select(ApiKey.id).where(ApiKey.id == key.id).with_for_update()).scalar_one()
+    return queued_grains(session, key.id), key.max_queued_grains or default_cap
+
+
+def check_room(session: Session, key: ApiKey, n: int, default_cap: int, lock: bool = True) -> int:
+    """Raise QuotaError when n more grains would put the key over its cap; returns grains queued now."""
+    queued, cap = room_left(session, key, default_cap, lock)
+    if queued + n > cap:
+        raise QuotaError(
+            f"this API key has {queued} grains queued; {n} more would exceed its cap of {cap} "
+            f"queued grains: wait for its jobs to finish or ask for fewer")
+    return queued
+
+
 def claim_job(session: Session, key: ApiKey, job_id: str, n: int, default_cap: int) -> int:
     """Record that `key` queued job `job_id` of `n` grains, within its cap (caller's transaction).
 
@@ -43,13 +60,7 @@ def claim_job(session: Session, key: ApiKey, job_id: str, n: int, default_cap: i
     ------
     QuotaError when the key's queued grains plus n would exceed its cap.
     """
-    session.execute(select(ApiKey.id).where(ApiKey.id == key.id).with_for_update()).scalar_one()
-    cap = key.max_queued_grains or default_cap
-    queued = queued_grains(session, key.id)
-    if queued + n > cap:
-        raise QuotaError(
-            f"this API key has {queued} grains queued; {n} more would exceed its cap of {cap} "
-            f"queued grains: wait for its jobs to finish or ask for fewer")
+    queued = check_room(session, key, n, default_cap)
     session.add(JobOwner(job_id=job_id, api_key_id=key.id))
     session.flush()
     return queued + n

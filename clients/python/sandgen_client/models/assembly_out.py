@@ -27,7 +27,7 @@ T = TypeVar("T", bound="AssemblyOut")
 
 @_attrs_define
 class AssemblyOut:
-    """ An assembly: status (queued, waiting_for_grains, running, done, failed), progress 0..1, metrics.
+    """ An assembly: status (queued, waiting_for_grains, running, done, failed, cancelled), progress 0..1, metrics.
 
         Attributes:
             created_at (datetime.datetime):

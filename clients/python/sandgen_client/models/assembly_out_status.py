@@ -1,6 +1,7 @@
 from enum import StrEnum
 
 class AssemblyOutStatus(StrEnum):
+    CANCELLED = "cancelled"
     DONE = "done"
     FAILED = "failed"
     QUEUED = "queued"

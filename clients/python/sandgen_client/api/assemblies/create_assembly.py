@@ -112,7 +112,8 @@ def sync_detailed(
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
-    container; grains the catalog lacks are generated first. Poll the returned URL.
+    container; grains the catalog lacks are generated first (counted against the key's queued-grain
+    cap). Poll the returned URL.
 
     Args:
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
@@ -147,7 +148,8 @@ def sync(
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
-    container; grains the catalog lacks are generated first. Poll the returned URL.
+    container; grains the catalog lacks are generated first (counted against the key's queued-grain
+    cap). Poll the returned URL.
 
     Args:
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
@@ -177,7 +179,8 @@ async def asyncio_detailed(
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
-    container; grains the catalog lacks are generated first. Poll the returned URL.
+    container; grains the catalog lacks are generated first (counted against the key's queued-grain
+    cap). Poll the returned URL.
 
     Args:
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
@@ -212,7 +215,8 @@ async def asyncio(
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
-    container; grains the catalog lacks are generated first. Poll the returned URL.
+    container; grains the catalog lacks are generated first (counted against the key's queued-grain
+    cap). Poll the returned URL.
 
     Args:
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and

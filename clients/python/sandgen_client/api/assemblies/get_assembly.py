@@ -43,6 +43,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = Message.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Message.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = cast(Any, None)
         return response_404
@@ -53,6 +67,13 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_422
+
+    if response.status_code == 429:
+        response_429 = Message.from_dict(response.json())
+
+
+
+        return response_429
 
     if response.status_code == 503:
         response_503 = Message.from_dict(response.json())
@@ -79,7 +100,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | AssemblyOut | HTTPValidationError | Message]:
     """ Get Assembly
@@ -87,7 +108,7 @@ def sync_detailed(
      Status, progress, metrics (when done) and error (when failed) of an assembly.
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -112,7 +133,7 @@ def sync_detailed(
 def sync(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | AssemblyOut | HTTPValidationError | Message | None:
     """ Get Assembly
@@ -120,7 +141,7 @@ def sync(
      Status, progress, metrics (when done) and error (when failed) of an assembly.
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -140,7 +161,7 @@ client=client,
 async def asyncio_detailed(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | AssemblyOut | HTTPValidationError | Message]:
     """ Get Assembly
@@ -148,7 +169,7 @@ async def asyncio_detailed(
      Status, progress, metrics (when done) and error (when failed) of an assembly.
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -173,7 +194,7 @@ async def asyncio_detailed(
 async def asyncio(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | AssemblyOut | HTTPValidationError | Message | None:
     """ Get Assembly
@@ -181,7 +202,7 @@ async def asyncio(
      Status, progress, metrics (when done) and error (when failed) of an assembly.
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

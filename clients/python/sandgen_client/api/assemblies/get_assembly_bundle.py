@@ -35,6 +35,20 @@ def _get_kwargs(
 
 
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | HTTPValidationError | Message | None:
+    if response.status_code == 401:
+        response_401 = Message.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Message.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = cast(Any, None)
         return response_404
@@ -49,6 +63,13 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_422
+
+    if response.status_code == 429:
+        response_429 = Message.from_dict(response.json())
+
+
+
+        return response_429
 
     if response.status_code == 503:
         response_503 = Message.from_dict(response.json())
@@ -75,7 +96,7 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | HTTPValidationError | Message]:
     """ Get Assembly Bundle
@@ -83,7 +104,7 @@ def sync_detailed(
      The bundle zip of a done assembly (409 while it is not done, or when it failed).
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -108,7 +129,7 @@ def sync_detailed(
 def sync(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | HTTPValidationError | Message | None:
     """ Get Assembly Bundle
@@ -116,7 +137,7 @@ def sync(
      The bundle zip of a done assembly (409 while it is not done, or when it failed).
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -136,7 +157,7 @@ client=client,
 async def asyncio_detailed(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | HTTPValidationError | Message]:
     """ Get Assembly Bundle
@@ -144,7 +165,7 @@ async def asyncio_detailed(
      The bundle zip of a done assembly (409 while it is not done, or when it failed).
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -169,7 +190,7 @@ async def asyncio_detailed(
 async def asyncio(
     assembly_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | HTTPValidationError | Message | None:
     """ Get Assembly Bundle
@@ -177,7 +198,7 @@ async def asyncio(
      The bundle zip of a done assembly (409 while it is not done, or when it failed).
 
     Args:
-        assembly_id (str):
+        assembly_id (str): The assembly's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

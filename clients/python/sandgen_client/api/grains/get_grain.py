@@ -87,7 +87,7 @@ def sync_detailed(
      One grain's measures and provenance.
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -120,7 +120,7 @@ def sync(
      One grain's measures and provenance.
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,7 +148,7 @@ async def asyncio_detailed(
      One grain's measures and provenance.
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -181,7 +181,7 @@ async def asyncio(
      One grain's measures and provenance.
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

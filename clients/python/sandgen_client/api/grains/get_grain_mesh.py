@@ -106,7 +106,7 @@ def sync_detailed(
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
         format_ (GetGrainMeshFormat | Unset): Mesh file format. Default: GetGrainMeshFormat.STL.
 
     Raises:
@@ -142,7 +142,7 @@ def sync(
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
         format_ (GetGrainMeshFormat | Unset): Mesh file format. Default: GetGrainMeshFormat.STL.
 
     Raises:
@@ -173,7 +173,7 @@ async def asyncio_detailed(
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
         format_ (GetGrainMeshFormat | Unset): Mesh file format. Default: GetGrainMeshFormat.STL.
 
     Raises:
@@ -209,7 +209,7 @@ async def asyncio(
      The grain's mesh in mm (binary STL, binary PLY or OBJ).
 
     Args:
-        grain_id (str):
+        grain_id (str): The grain's id (a UUID).
         format_ (GetGrainMeshFormat | Unset): Mesh file format. Default: GetGrainMeshFormat.STL.
 
     Raises:

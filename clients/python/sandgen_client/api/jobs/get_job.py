@@ -43,6 +43,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = Message.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Message.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = cast(Any, None)
         return response_404
@@ -53,6 +67,13 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_422
+
+    if response.status_code == 429:
+        response_429 = Message.from_dict(response.json())
+
+
+
+        return response_429
 
     if response.status_code == 503:
         response_503 = Message.from_dict(response.json())
@@ -79,15 +100,16 @@ def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 def sync_detailed(
     job_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | HTTPValidationError | JobOut | Message]:
     """ Get Job
 
-     Status (queued, running, done, failed), progress (grains done / requested), counts and error.
+     Status (queued, running, done, failed, cancelled), progress (grains done / requested), counts and
+    error.
 
     Args:
-        job_id (str):
+        job_id (str): The job's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -112,15 +134,16 @@ def sync_detailed(
 def sync(
     job_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | HTTPValidationError | JobOut | Message | None:
     """ Get Job
 
-     Status (queued, running, done, failed), progress (grains done / requested), counts and error.
+     Status (queued, running, done, failed, cancelled), progress (grains done / requested), counts and
+    error.
 
     Args:
-        job_id (str):
+        job_id (str): The job's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -140,15 +163,16 @@ client=client,
 async def asyncio_detailed(
     job_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Response[Any | HTTPValidationError | JobOut | Message]:
     """ Get Job
 
-     Status (queued, running, done, failed), progress (grains done / requested), counts and error.
+     Status (queued, running, done, failed, cancelled), progress (grains done / requested), counts and
+    error.
 
     Args:
-        job_id (str):
+        job_id (str): The job's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -173,15 +197,16 @@ async def asyncio_detailed(
 async def asyncio(
     job_id: str,
     *,
-    client: AuthenticatedClient | Client,
+    client: AuthenticatedClient,
 
 ) -> Any | HTTPValidationError | JobOut | Message | None:
     """ Get Job
 
-     Status (queued, running, done, failed), progress (grains done / requested), counts and error.
+     Status (queued, running, done, failed, cancelled), progress (grains done / requested), counts and
+    error.
 
     Args:
-        job_id (str):
+        job_id (str): The job's id (a UUID).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

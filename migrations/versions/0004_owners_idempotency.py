@@ -1,0 +1,33 @@
+"""assembly owners (the key that queued each assembly)
+
+Revision ID: 0004
+Revises: 0002
+Create Date: 2026-12-18
+"""
+
+from alembic import op
+import sqlalchemy as sa
+
+
+revision = '0004'
+down_revision = '0002'
+branch_labels = None
+depends_on = None
+
+
+def upgrade() -> None:
+    op.create_table('assembly_owners',
+    sa.Column('assembly_id', sa.String(length=36), nullable=False),
+    sa.Column('api_key_id', sa.String(length=36), nullable=False),
+    sa.ForeignKeyConstraint(['api_key_id'], ['api_keys.id'], ondelete='CASCADE'),
+    sa.ForeignKeyConstraint(['assembly_id'], ['assemblies.id'], ondelete='CASCADE'),
+    sa.PrimaryKeyConstraint('assembly_id')
+    )
+    with op.batch_alter_table('assembly_owners', schema=None) as batch_op:
+        batch_op.create_index(batch_op.f('ix_assembly_owners_api_key_id'), ['api_key_id'], unique=False)
+
+
+def downgrade() -> None:
+    with op.batch_alter_table('assembly_owners', schema=None) as batch_op:
+        batch_op.drop_index(batch_op.f('ix_assembly_owners_api_key_id'))
+    op.drop_table('assembly_owners')
