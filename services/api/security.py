@@ -17,7 +17,7 @@ import math
 from typing import Annotated, Callable
 
 from fastapi import Depends, FastAPI, HTTPException, Request
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, Response
 from fastapi.security import APIKeyHeader
 from sqlalchemy.orm import Session
 
@@ -189,21 +189,35 @@ class BodySizeLimit:
 
 
 def _json_safe(value):
-    """Non-finite floats as strings (a request may carry NaN; strict JSON cannot say it back)."""
+    """A value JSON and UTF-8 can say back: non-finite floats as strings (a request may carry NaN),
+    lone surrogates escaped as `\\udXXX` text (a request may carry them; UTF-8 cannot encode them)."""
     if isinstance(value, float) and not math.isfinite(value):
         return str(value)
+    if isinstance(value, str):
+        try:
+            value.encode("utf-8")
+            return value
+        except UnicodeEncodeError:
+            return value.encode("utf-8", "backslashreplace").decode("utf-8")
     if isinstance(value, dict):
-        return {k: _json_safe(v) for k, v in value.items()}
+        return {_json_safe(k): _json_safe(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_json_safe(v) for v in value]
     return value
 
 
 def _invalid_request(request: Request, exc: Exception) -> JSONResponse:
-    """FastAPI's 422, with the offending inputs made JSON-safe (`{"n": NaN}` gave a 500 otherwise)."""
+    """FastAPI's 422, with the offending inputs made JSON-safe (NaN or a lone surrogate gave a 500 otherwise)."""
     from fastapi.encoders import jsonable_encoder
 
     return JSONResponse({"detail": _json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+
+
+def _http_error(request: Request, exc: Exception) -> Response:
+    """Starlette's HTTPException answer, its detail made JSON-safe like the 422s."""
+    if exc.status_code in (204, 304):
+        return Response(status_code=exc.status_code, headers=exc.headers)
+    return JSONResponse({"detail": _json_safe(exc.detail)}, status_code=exc.status_code, headers=exc.headers)
 
 
 def _database_unavailable(request: Request, exc: Exception) -> JSONResponse:
@@ -260,10 +274,12 @@ def install_security(app: FastAPI, settings: Settings) -> None:
     app.router.dependencies.append(Depends(read_access))
     _document_responses(app, settings)
     from fastapi.exceptions import RequestValidationError
+    from starlette.exceptions import HTTPException as StarletteHTTPException
 
     for error in (sa_exc.OperationalError, sa_exc.InterfaceError, sa_exc.TimeoutError):
         app.add_exception_handler(error, _database_unavailable)
     app.add_exception_handler(RequestValidationError, _invalid_request)
+    app.add_exception_handler(StarletteHTTPException, _http_error)
     # Middleware added last runs first: hosts are checked before CORS and the body is read.
     app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes)
     origins = policy.split_csv(settings.sandgen_cors_origins)
