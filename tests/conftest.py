@@ -14,11 +14,17 @@ tiny_model_dir
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 
 from sandgen.testing.reliability import RELIABILITY_AREAS, record_test_report
+
+
+# Starlette's TestClient sends `Host: testserver`; the API accepts only loopback names by default
+# (tests of the Host check set SANDGEN_ALLOWED_HOSTS themselves).
+os.environ.setdefault("SANDGEN_ALLOWED_HOSTS", "testserver,localhost,127.0.0.1,[::1]")
 
 
 def pytest_runtest_logreport(report):

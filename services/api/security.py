@@ -6,14 +6,15 @@
 - `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
   its grains against the key's queue cap (429 with the figures when over).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
-  reads (when configured), trusted hosts, CORS, the body-size limit (413), JSON-safe 422s, and 503
+  reads (when configured), the HTTP guard (services.api.http_guard), CORS, the body-size limit (413),
+  JSON-safe error answers, and 503
   (never a hang or a 500) when the catalog database cannot be reached.
 """
 
 from __future__ import annotations
 
+import asyncio
 import logging
-import math
 from typing import Annotated, Callable
 
 from fastapi import Depends, FastAPI, HTTPException, Request
@@ -28,6 +29,7 @@ from sandgen.security.keystore import SCOPES, AuthError, authenticate
 from sandgen.security.quota import QuotaError, claim_job
 from sandgen.security.ratelimit import check_rate
 from services.api.deps import get_session  # the route's own session dependency: one session per request
+from services.api.http_guard import HttpGuard, json_safe
 
 log = logging.getLogger("sandgen.security")
 
@@ -138,13 +140,14 @@ def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, sett
 
 
 class BodySizeLimit:
-    """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed).
+    """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed), 408 for one
+    that takes over `timeout_s` to arrive.
 
     The body is read up to the limit before the app sees it (bounded memory), then replayed.
     """
 
-    def __init__(self, app, max_bytes: int):
-        self.app, self.max_bytes = app, max_bytes
+    def __init__(self, app, max_bytes: int, timeout_s: float = 30.0):
+        self.app, self.max_bytes, self.timeout_s = app, max_bytes, timeout_s
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
@@ -158,8 +161,13 @@ class BodySizeLimit:
             if too_big:
                 return await self._refuse(scope, receive, send, 413, self._message())
         chunks, size = [], 0
+        deadline = asyncio.get_running_loop().time() + self.timeout_s
         while True:
-            message = await receive()
+            try:
+                message = await asyncio.wait_for(receive(), deadline - asyncio.get_running_loop().time())
+            except (asyncio.TimeoutError, ValueError):
+                return await self._refuse(scope, receive, send, 408,
+                                          f"the request body did not arrive within {self.timeout_s:g} s")
             if message["type"] == "http.disconnect":
                 return
             chunk = message.get("body", b"")
@@ -188,36 +196,18 @@ class BodySizeLimit:
         await JSONResponse({"detail": detail}, status_code=status, headers={"Connection": "close"})(scope, receive, send)
 
 
-def _json_safe(value):
-    """A value JSON and UTF-8 can say back: non-finite floats as strings (a request may carry NaN),
-    lone surrogates escaped as `\\udXXX` text (a request may carry them; UTF-8 cannot encode them)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return str(value)
-    if isinstance(value, str):
-        try:
-            value.encode("utf-8")
-            return value
-        except UnicodeEncodeError:
-            return value.encode("utf-8", "backslashreplace").decode("utf-8")
-    if isinstance(value, dict):
-        return {_json_safe(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    return value
-
-
 def _invalid_request(request: Request, exc: Exception) -> JSONResponse:
     """FastAPI's 422, with the offending inputs made JSON-safe (NaN or a lone surrogate gave a 500 otherwise)."""
     from fastapi.encoders import jsonable_encoder
 
-    return JSONResponse({"detail": _json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+    return JSONResponse({"detail": json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
 
 
 def _http_error(request: Request, exc: Exception) -> Response:
     """Starlette's HTTPException answer, its detail made JSON-safe like the 422s."""
     if exc.status_code in (204, 304):
         return Response(status_code=exc.status_code, headers=exc.headers)
-    return JSONResponse({"detail": _json_safe(exc.detail)}, status_code=exc.status_code, headers=exc.headers)
+    return JSONResponse({"detail": json_safe(exc.detail)}, status_code=exc.status_code, headers=exc.headers)
 
 
 def _database_unavailable(request: Request, exc: Exception) -> JSONResponse:
@@ -269,7 +259,6 @@ def install_security(app: FastAPI, settings: Settings) -> None:
     """
     from sqlalchemy import exc as sa_exc
     from starlette.middleware.cors import CORSMiddleware
-    from starlette.middleware.trustedhost import TrustedHostMiddleware
 
     app.router.dependencies.append(Depends(read_access))
     _document_responses(app, settings)
@@ -280,13 +269,12 @@ def install_security(app: FastAPI, settings: Settings) -> None:
         app.add_exception_handler(error, _database_unavailable)
     app.add_exception_handler(RequestValidationError, _invalid_request)
     app.add_exception_handler(StarletteHTTPException, _http_error)
-    # Middleware added last runs first: hosts are checked before CORS and the body is read.
-    app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes)
+    # Middleware added last runs first: hosts, framing and the query are checked before CORS and the body.
+    app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes,
+                       timeout_s=settings.sandgen_body_timeout_s)
     origins = policy.split_csv(settings.sandgen_cors_origins)
     if origins:
         app.add_middleware(CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST", "DELETE"],
                            allow_headers=[KEY_HEADER, "Content-Type"],
                            expose_headers=["Location", "Retry-After", "X-Next-Cursor"])
-    hosts = policy.split_csv(settings.sandgen_allowed_hosts) or ["*"]
-    if hosts != ["*"]:
-        app.add_middleware(TrustedHostMiddleware, allowed_hosts=hosts)
+    app.add_middleware(HttpGuard, hosts=policy.allowed_hosts(settings), proxies=policy.trusted_proxies(settings))

@@ -16,13 +16,70 @@ import httpx
 from sandgen.config import Settings
 
 
+def header_timeout_protocol(timeout_s: float):
+    """uvicorn's h11 protocol that closes a connection whose request headers take over `timeout_s`
+    (from its opening, or from the previous response on a kept-alive connection): uvicorn itself
+    waits for them forever, so a few slow clients could hold every connection."""
+    import h11
+    from uvicorn.protocols.http.h11_impl import H11Protocol
+
+    class HeaderTimeoutProtocol(H11Protocol):
+        _header_timer = None
+
+        def _arm(self) -> None:
+            self._disarm()
+            self._header_timer = self.loop.call_later(timeout_s, self._headers_too_slow)
+
+        def _disarm(self) -> None:
+            if self._header_timer is not None:
+                self._header_timer.cancel()
+                self._header_timer = None
+
+        def _headers_too_slow(self) -> None:
+            self._header_timer = None
+            if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
+                self.transport.close()
+
+        def connection_made(self, transport) -> None:
+            super().connection_made(transport)
+            self._arm()
+
+        def data_received(self, data: bytes) -> None:
+            super().data_received(data)
+            if self.conn.their_state is not h11.IDLE:  # the request line and headers are in
+                self._disarm()
+
+        def on_response_complete(self) -> None:
+            super().on_response_complete()
+            if not self.transport.is_closing():
+                self._arm()
+
+        def connection_lost(self, exc) -> None:
+            self._disarm()
+            super().connection_lost(exc)
+
+    return HeaderTimeoutProtocol
+
+
 def serve(settings: Settings, host: str, port: int, log_level: str = "info") -> None:
-    """Run the API in this process with uvicorn until interrupted (embedded worker included when no broker)."""
+    """Run the API in this process with uvicorn until interrupted (embedded worker included when no broker).
+
+    Refuses (SystemExit) settings it must not run with (sandgen.security.policy.startup_problem).
+    Forwarded headers are the app's business (SANDGEN_TRUSTED_PROXIES), not uvicorn's, which would
+    believe any from loopback. Slow clients are cut off: headers within SANDGEN_HEADER_TIMEOUT_S,
+    idle keep-alive connections after SANDGEN_KEEPALIVE_TIMEOUT_S, bodies within SANDGEN_BODY_TIMEOUT_S.
+    """
     import uvicorn
 
+    from sandgen.security import policy
     from services.api.app import create_app
 
-    uvicorn.run(create_app(settings), host=host, port=port, log_level=log_level, timeout_graceful_shutdown=10)
+    problem = policy.startup_problem(settings)
+    if problem:
+        raise SystemExit(f"sandgen serve: {problem}")
+    uvicorn.run(create_app(settings), host=host, port=port, log_level=log_level, timeout_graceful_shutdown=10,
+                proxy_headers=False, http=header_timeout_protocol(settings.sandgen_header_timeout_s),
+                timeout_keep_alive=settings.sandgen_keepalive_timeout_s)
 
 
 def free_port() -> int:

@@ -68,7 +68,18 @@ class Settings(BaseSettings):
     sandgen_redis_url: str | None = Field(
         default=None, description="Redis of the rate limiter; unset = CELERY_BROKER_URL; neither = no rate limit.")
     sandgen_cors_origins: str = Field(default="", description="Comma-separated CORS origins; empty = no CORS.")
-    sandgen_allowed_hosts: str = Field(default="*", description="Comma-separated accepted Host headers; * = any.")
+    sandgen_allowed_hosts: str = Field(
+        default="", description="Comma-separated accepted Host names (port aside); * = any; empty = localhost, "
+        "127.0.0.1 and [::1] when bound to loopback, and `sandgen serve` refuses to start off loopback.")
+    sandgen_trusted_proxies: str = Field(
+        default="", description="Comma-separated addresses or networks whose X-Forwarded-For/-Proto are "
+        "believed; empty = none (the peer address is the client).")
+    sandgen_header_timeout_s: float = Field(
+        default=10.0, gt=0, description="Seconds a connection may take to send a request's headers (then closed).")
+    sandgen_keepalive_timeout_s: float = Field(
+        default=5.0, gt=0, description="Seconds an idle keep-alive connection is kept open.")
+    sandgen_body_timeout_s: float = Field(
+        default=30.0, gt=0, description="Seconds a request may take to send its body (then 408).")
     sandgen_max_body_bytes: int = Field(default=65_536, ge=1024, description="Largest request body (413 above).")
     sandgen_reliability_dir: Path = Field(
         default=Path("out") / "reliability", description="Folder of the reliability records the fault tests write.")

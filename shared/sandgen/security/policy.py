@@ -42,3 +42,38 @@ def rate_limit_url(settings: Settings) -> str | None:
 def split_csv(value: str) -> list[str]:
     """`"a, b,,c"` -> `["a", "b", "c"]`."""
     return [part.strip() for part in (value or "").split(",") if part.strip()]
+
+
+#: Host names a loopback-bound server accepts by default (a DNS-rebinding page's Host is none of them).
+LOOPBACK_HOSTS = ("localhost", "127.0.0.1", "[::1]")
+
+
+def allowed_hosts(settings: Settings) -> list[str] | None:
+    """Host names the API accepts (None = any): `SANDGEN_ALLOWED_HOSTS`, else the loopback names.
+
+    Off loopback with the setting empty there is no safe default: `startup_problem` says so and
+    `sandgen serve` refuses to start; the app itself then accepts the loopback names only.
+    """
+    hosts = [h.lower() for h in split_csv(settings.sandgen_allowed_hosts)]
+    if "*" in hosts:
+        return None
+    return hosts or list(LOOPBACK_HOSTS)
+
+
+def startup_problem(settings: Settings) -> str | None:
+    """Why the API must not start with these settings, or None."""
+    if not split_csv(settings.sandgen_allowed_hosts) and not is_loopback(settings.sandgen_host):
+        return (f"bound to {settings.sandgen_host}, off loopback: set SANDGEN_ALLOWED_HOSTS to the host names "
+                "clients use (comma-separated, or * to accept any Host header)")
+    return None
+
+
+def trusted_proxies(settings: Settings) -> list:
+    """Networks whose forwarded headers are believed (ValueError naming a bad entry)."""
+    out = []
+    for item in split_csv(settings.sandgen_trusted_proxies):
+        try:
+            out.append(ipaddress.ip_network(item, strict=False))
+        except ValueError:
+            raise ValueError(f"SANDGEN_TRUSTED_PROXIES: {item!r} is not an address or network") from None
+    return out
