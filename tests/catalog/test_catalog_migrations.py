@@ -67,3 +67,14 @@ def test_ping_reports_a_schema_behind_the_code(tmp_path):
         ping(settings)
     upgrade(url)
     ping(settings)
+
+
+def test_owners_and_idempotency_migration_goes_down_and_up(catalog_settings):
+    """0004 (assembly owners, idempotency keys) downgrades to 0002 and upgrades again, on both databases."""
+    url = catalog_settings.catalog_url
+    command.downgrade(alembic_config(url), "0002")
+    tables = set(inspect(engine_for(url)).get_table_names())
+    assert not {"assembly_owners", "idempotency_keys"} & tables and "job_owners" in tables
+    upgrade(url)
+    assert {"assembly_owners", "idempotency_keys"} <= set(inspect(engine_for(url)).get_table_names())
+    assert _diff(url) == []

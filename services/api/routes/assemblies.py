@@ -19,6 +19,7 @@ from sandgen.config import Settings
 from sandgen.security import policy
 from sandgen.security.owners import assembly_owner_id, may_act_on, record_assembly_owner
 from sandgen.security.quota import room_left
+from services.api import idempotency
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
 from services.api.deps import AssemblyId, DispatcherDep, SessionDep, SettingsDep, unprocessable
 from services.api.security import AssembleKey, ViewerKey
@@ -72,18 +73,24 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
 @router.post("/assemblies", status_code=202, response_model=AssemblyOut, operation_id="create_assembly",
              responses={422: {"description": "Invalid request, or grains the model cannot make"}})
 def create_assembly(body: AssemblyRequest, request: Request, response: Response, session: SessionDep,
-                    settings: SettingsDep, dispatcher: DispatcherDep, key: AssembleKey) -> AssemblyOut:
+                    settings: SettingsDep, dispatcher: DispatcherDep, key: AssembleKey,
+                    idempotency_key: idempotency.IdempotencyHeader = None) -> AssemblyOut:
     """Queue an assembly (202): grains matching the size and shape ranges are poured into the
     container; grains the catalog lacks are generated first (counted against the key's queued-grain
-    cap). Poll the returned URL."""
+    cap). Poll the returned URL. With an `Idempotency-Key`, the same request sent again gets the
+    first answer and makes no second assembly."""
+    claimed = idempotency.begin(session, key, idempotency_key, "assemblies", body)
+    if isinstance(claimed, Response):
+        return claimed
     _check_feasible(session, settings, body, key)
     a = Assembly(status="queued", progress=0.0, params=body.model_dump(mode="json"))
     session.add(a)
     session.flush()
     record_assembly_owner(session, a.id, key)
+    out = assembly_out(a, request)
+    idempotency.finish(claimed, 202, out)
     session.commit()
     dispatcher.submit_assembly(a.id)
-    out = assembly_out(a, request)
     response.headers["Location"] = out.url
     return out
 

@@ -13,6 +13,7 @@ from fastapi.responses import JSONResponse
 from sandgen.catalog import queries
 from sandgen.catalog.models import is_row_id
 from sandgen.catalog.queries import MAX_PAGE, FilterError
+from services.api import idempotency
 from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
 from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
@@ -43,21 +44,27 @@ def grain_out(row, mesh_url: str) -> GrainOut:
 @router.post("/grains:generate", status_code=202, response_model=JobOut, operation_id="generate_grains",
              responses={422: {"description": "Invalid request (n out of range, unknown model, ...)"}})
 def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
-             settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey) -> JobOut:
-    """Queue a generation job of `n` grains (202); poll the returned job URL."""
+             settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey,
+             idempotency_key: idempotency.IdempotencyHeader = None) -> JobOut:
+    """Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job."""
     if body.n > settings.sandgen_max_generate:
         raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
     try:
         model_dir = settings.resolve_model(body.model)
     except ValueError as exc:
         raise unprocessable("model", str(exc), "body") from None
+    claimed = idempotency.begin(session, key, idempotency_key, "generate", body)
+    if isinstance(claimed, Response):
+        return claimed
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
     job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
     claim_grains(session, key, job.id, body.n, settings)
+    out = job_out(session, job, request)
+    idempotency.finish(claimed, 202, out)
     session.commit()
     dispatcher.submit_generation(job.id)
-    out = job_out(session, job, request)
     response.headers["Location"] = out.url
     return out
 
