@@ -15,7 +15,7 @@ from sandgen import __version__
 from sandgen.catalog.db import session_factory, upgrade
 from sandgen.config import MAX_GENERATE_N, Settings
 from services.api.routes import assemblies, grains, health, jobs
-from services.api.security import install_security
+from services.api.security import install_security, report_limiter
 from services.worker.dispatch import dispatcher_for
 
 DESCRIPTION = f"""Realistic 3D sand grains on demand, from a SQL grain catalog filled by diffusion workers.
@@ -35,6 +35,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
+        report_limiter(app)
         worker = None
         if settings.embedded:
             upgrade(settings.catalog_url)

@@ -1,8 +1,10 @@
 """Access control of the HTTP API: key dependencies, per-key limits, and the protective middleware.
 
 - `require_key(scope)`: a dependency for mutating routes. 401 without a valid key, 403 for a revoked
-  key or one without the scope, 429 + Retry-After over the key's requests per minute. Returns the
-  key's row, or None when keys are not required (embedded default on loopback).
+  key or one without the scope, 429 + Retry-After over the key's requests per minute or after too
+  many failed authentications from the address or for the key prefix. Returns the key's row, or
+  None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
+  in the API process without one (sandgen.security.ratelimit.Limiter).
 - `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
   its grains against the key's queue cap (429 with the figures when over).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
@@ -27,7 +29,8 @@ from sandgen.config import Settings
 from sandgen.security import policy
 from sandgen.security.keystore import SCOPES, AuthError, authenticate
 from sandgen.security.quota import QuotaError, claim_job
-from sandgen.security.ratelimit import check_rate
+from sandgen.security.ratelimit import Limiter
+from sandgen.security.tokens import key_prefix
 from services.api.deps import get_session  # the route's own session dependency: one session per request
 from services.api.http_guard import HttpGuard, json_safe
 
@@ -49,29 +52,77 @@ def _settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
+def _client_address(request: Request) -> str:
+    """The client's address (the peer, or the one a trusted proxy forwarded: services.api.http_guard)."""
+    return request.client.host if request.client else "unknown"
+
+
+def _failure_buckets(request: Request, token: str | None) -> list[str]:
+    """Rate-limit buckets of failed authentications: the client's address and the key prefix tried."""
+    buckets = [f"authfail:addr:{_client_address(request)}"]
+    prefix = key_prefix(token) if isinstance(token, str) else None
+    if prefix:
+        buckets.append(f"authfail:prefix:{prefix}")
+    return buckets
+
+
+def _too_many(decision, detail: str) -> HTTPException:
+    return HTTPException(status_code=429, detail=detail, headers={
+        "Retry-After": str(decision.retry_after_s), "X-RateLimit-Limit": str(decision.limit),
+        "X-RateLimit-Remaining": "0"})
+
+
 def _check(request: Request, session: Session, token: str | None, scope: str | None) -> ApiKey | None:
-    """Authenticate `token` for `scope` and count the request against the key's rate limit."""
+    """Authenticate `token` for `scope` and count the request against the key's rate limit.
+
+    Failed authentications (401) are counted per client address and per key prefix: past
+    `SANDGEN_AUTH_FAILURES_PER_MINUTE` in a minute, that address or prefix gets 429 + Retry-After
+    before its key is even checked.
+    """
     settings = _settings(request)
+    limiter = request.app.state.limiter
+    failures = settings.sandgen_auth_failures_per_minute
+    buckets = _failure_buckets(request, token)
+    for bucket in buckets:
+        decision = limiter.check(bucket, failures, count=False)
+        if not decision.allowed:
+            raise _too_many(decision, f"more than {failures} failed authentications in a minute from this "
+                                      "address or for this key prefix: wait before trying again")
     try:
         key = authenticate(session, token, scope)
     except AuthError as exc:
+        if exc.status == 401:
+            for bucket in buckets:
+                limiter.check(bucket, failures)
         headers = {"WWW-Authenticate": KEY_HEADER} if exc.status == 401 else None
         raise HTTPException(status_code=exc.status, detail=exc.message, headers=headers) from None
     if session.dirty:  # last_used_at moved
         session.commit()
-    url = policy.rate_limit_url(settings)
-    if url is not None:
-        limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
-        decision = check_rate(url, key.id, limit)
-        if decision.degraded:
-            log.warning("rate limiter unreachable at %s: request of key %s let through", url, key.prefix)
-        if not decision.allowed:
-            raise HTTPException(
-                status_code=429, detail=f"rate limit of {limit} requests per minute exceeded for this API key",
-                headers={"Retry-After": str(decision.retry_after_s), "X-RateLimit-Limit": str(limit),
-                         "X-RateLimit-Remaining": "0"})
+    limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
+    decision = limiter.check(key.id, limit)
+    if not decision.allowed:
+        raise _too_many(decision, f"rate limit of {limit} requests per minute exceeded for this API key")
     request.state.api_key = key
     return key
+
+
+def report_limiter(app: FastAPI) -> None:
+    """Say at startup where rate limits are counted, and loudly when that is not where they should be."""
+    settings, limiter = _settings_of(app), app.state.limiter
+    if limiter.url is None:
+        level = logging.WARNING if not settings.embedded and policy.keys_required(settings) else logging.INFO
+        log.log(level, "rate limits are counted in this API process (no Redis configured): each API process "
+                "allows the full limit")
+        return
+    status = limiter.status()
+    if status == "ok":
+        log.info("rate limits are counted in Redis")
+    else:
+        log.warning("rate limiter unavailable at startup: %s", status)
+
+
+def _settings_of(app: FastAPI) -> Settings:
+    return app.state.settings
 
 
 def require_key(scope: str) -> Callable[..., ApiKey | None]:
@@ -260,6 +311,7 @@ def install_security(app: FastAPI, settings: Settings) -> None:
     from sqlalchemy import exc as sa_exc
     from starlette.middleware.cors import CORSMiddleware
 
+    app.state.limiter = Limiter(policy.rate_limit_url(settings))
     app.router.dependencies.append(Depends(read_access))
     _document_responses(app, settings)
     from fastapi.exceptions import RequestValidationError

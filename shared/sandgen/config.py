@@ -64,9 +64,11 @@ class Settings(BaseSettings):
         default=None, description="API keys on mutating routes; unset = required unless embedded on loopback.")
     sandgen_keys_for_reads: bool = Field(default=False, description="Also require a 'read' key on GET routes.")
     sandgen_rate_limit_per_minute: int = Field(default=120, ge=1, description="Requests per minute per key.")
+    sandgen_auth_failures_per_minute: int = Field(
+        default=10, ge=1, description="Failed authentications per minute per client address and per key prefix.")
     sandgen_max_queued_grains: int = Field(default=20_000, ge=1, description="Grains queued at once per key.")
     sandgen_redis_url: str | None = Field(
-        default=None, description="Redis of the rate limiter; unset = CELERY_BROKER_URL; neither = no rate limit.")
+        default=None, description="Redis of the rate limiter; unset = CELERY_BROKER_URL; neither = counted in the API process.")
     sandgen_cors_origins: str = Field(default="", description="Comma-separated CORS origins; empty = no CORS.")
     sandgen_allowed_hosts: str = Field(
         default="", description="Comma-separated accepted Host names (port aside); * = any; empty = localhost, "

@@ -53,8 +53,8 @@ def _blender_children(worker_pid: int) -> list[int]:
     return found
 
 
-def _assembly(api, aid):
-    return httpx.get(f"{api.url}/assemblies/{aid}", timeout=30).json()
+def _assembly(api, aid, headers):
+    return httpx.get(f"{api.url}/assemblies/{aid}", headers=headers, timeout=30).json()
 
 
 def _grains(cluster) -> int:
@@ -77,9 +77,9 @@ def test_failed_deposition_is_recorded_and_grains_stay(seeded):
                        headers=cluster.headers(), timeout=30)
         assert r.status_code == 202, r.text
         aid = r.json()["id"]
-        failed = wait_for(lambda: (a := _assembly(api, aid))["status"] in ("failed", "done") and a, 120,
+        failed = wait_for(lambda: (a := _assembly(api, aid, cluster.headers()))["status"] in ("failed", "done") and a, 120,
                           "the assembly to fail")
-        bundle = httpx.get(f"{api.url}/assemblies/{aid}/bundle", timeout=30)
+        bundle = httpx.get(f"{api.url}/assemblies/{aid}/bundle", headers=cluster.headers(), timeout=30)
         record_fault("deposition_fails", grains_expected=SEEDED, grains_found=_grains(cluster),
                      expected={"status": "failed", "error_given": True, "bundle_status": 409},
                      observed={"status": failed["status"], "error_given": bool(failed["error"]),
@@ -105,7 +105,7 @@ def test_blender_killed_mid_pour_then_retried(seeded):
         victims = wait_for(lambda: _blender_children(worker.pid), 120, "the Blender pour to start", poll_s=0.2)
         for pid in victims:
             os.kill(pid, signal.SIGKILL)
-        failed = wait_for(lambda: (a := _assembly(api, aid))["status"] in ("failed", "done") and a, 120,
+        failed = wait_for(lambda: (a := _assembly(api, aid, cluster.headers()))["status"] in ("failed", "done") and a, 120,
                           "the assembly to be failed")
         assert failed["status"] == "failed" and failed["error"], failed
         assert worker.alive()  # the worker survives its child's death
@@ -114,9 +114,9 @@ def test_blender_killed_mid_pour_then_retried(seeded):
         again = httpx.post(f"{api.url}/assemblies", json=REQUEST, headers=cluster.headers(), timeout=30)
         assert again.status_code == 202
         rid = again.json()["id"]
-        done = wait_for(lambda: (a := _assembly(api, rid))["status"] in ("failed", "done") and a, 300,
+        done = wait_for(lambda: (a := _assembly(api, rid, cluster.headers()))["status"] in ("failed", "done") and a, 300,
                         "the retried assembly to finish", poll_s=1.0)
-        bundle = httpx.get(f"{api.url}/assemblies/{rid}/bundle", timeout=60)
+        bundle = httpx.get(f"{api.url}/assemblies/{rid}/bundle", headers=cluster.headers(), timeout=60)
         record_fault("blender_killed_mid_pour", grains_expected=SEEDED, grains_found=_grains(cluster),
                      expected={"killed_status": "failed", "worker_alive": True, "retry_status": "done",
                                "bundle_status": 200},

@@ -92,7 +92,7 @@ def test_postgres_unreachable_then_back(cluster):
             assert ready.status_code == 503 and ready.json()["checks"]["database"] != "ok"
             assert ready.json()["checks"]["broker"] == "ok"
             listing = httpx.get(f"{api.url}/grains", timeout=30)
-            job = httpx.get(f"{api.url}/jobs/{job_id}", timeout=30)
+            job = httpx.get(f"{api.url}/jobs/{job_id}", headers=cluster.headers(), timeout=30)
             new = httpx.post(f"{api.url}/grains:generate", json={"n": 8}, headers=cluster.headers(), timeout=30)
             record_bad_input("requests_during_db_outage",
                              [r.status_code for r in (ready, listing, job, new)])

@@ -63,3 +63,66 @@ def test_unreachable_redis_lets_requests_through_and_says_so():
 def test_limit_must_be_positive(redis_url):
     with pytest.raises(ValueError):
         check_rate(redis_url, "k", limit=0)
+
+
+# The limits as the app applies them: in process without Redis, failed authentications throttled.
+
+def _app(tmp_path, **over):
+    from fastapi.testclient import TestClient
+
+    from sandgen.catalog.db import upgrade
+    from sandgen.config import Settings
+    from services.api.app import create_app
+
+    settings = Settings(**({"database_url": f"sqlite:///{tmp_path / 'catalog.sqlite'}", "celery_broker_url": None,
+                            "sandgen_data_dir": tmp_path, "sandgen_embedded_worker": False,
+                            "sandgen_model_dir": tmp_path / "none", "sandgen_require_keys": True,
+                            "sandgen_auth_failures_per_minute": 5} | over))
+    upgrade(settings.catalog_url)
+    return settings, lambda **kw: TestClient(create_app(settings), **kw)
+
+
+def _token(settings, **limits):
+    from sandgen.catalog.db import session_scope
+    from sandgen.security.keystore import create_key
+
+    with session_scope(settings) as s:
+        return create_key(s, "rl", "assemble", **limits)[1]
+
+
+def test_embedded_mode_without_redis_limits_in_process(tmp_path):
+    from sandgen.testing.reliability import record_bad_input
+
+    settings, client_for = _app(tmp_path)
+    token = _token(settings, rate_limit_per_minute=3)
+    with client_for() as client:
+        codes = [client.get("/assemblies/00000000-0000-4000-8000-000000000000", headers={"X-API-Key": token}).status_code
+                 for _ in range(5)]
+        ready = client.get("/readyz").json()["checks"]["rate_limiter"]
+    record_bad_input("rate_limit_in_process", codes[3:])
+    assert codes == [404, 404, 404, 429, 429] and ready == "ok"
+
+
+@pytest.mark.parametrize("with_redis", [False, True], ids=["in-process", "redis"])
+def test_failed_authentications_are_throttled_per_address_and_prefix(tmp_path, redis_url, with_redis):
+    from sandgen.security.tokens import key_prefix
+    from sandgen.testing.reliability import record_bad_input
+
+    settings, client_for = _app(tmp_path, sandgen_redis_url=redis_url if with_redis else None,
+                                sandgen_trusted_proxies="10.0.0.0/8")
+    token = _token(settings)
+    wrong = token[:-4] + ("aaaa" if not token.endswith("aaaa") else "bbbb")
+    path = "/assemblies/00000000-0000-4000-8000-000000000000"
+    with client_for(client=("203.0.113.7", 40000)) as client:  # one address, forged X-Forwarded-For ignored
+        answers = [client.get(path, headers={"X-API-Key": f"sg_{i:08d}_nonsense", "X-Forwarded-For": f"6.6.6.{i}"})
+                   for i in range(8)]
+    codes = [r.status_code for r in answers]
+    assert codes == [401] * 5 + [429] * 3 and 1 <= int(answers[-1].headers["Retry-After"]) <= 60
+    with client_for(client=("10.0.0.1", 40000)) as proxy:  # many addresses behind a trusted proxy, one prefix
+        by_prefix = [proxy.get(path, headers={"X-API-Key": wrong, "X-Forwarded-For": f"198.51.100.{i}"}).status_code
+                     for i in range(7)]
+        legit_elsewhere = proxy.get(path, headers={"X-API-Key": _token(settings), "X-Forwarded-For": "198.51.100.99"})
+    record_bad_input("failed_auth_throttle", codes[5:] + by_prefix[5:])
+    assert key_prefix(wrong) == key_prefix(token)
+    assert by_prefix == [401] * 5 + [429] * 2
+    assert legit_elsewhere.status_code == 404  # another key, another address: not throttled

@@ -30,7 +30,8 @@ def _check(fn) -> str:
 @router.get("/readyz", response_model=Ready, operation_id="readyz",
             responses={503: {"model": Ready, "description": "A dependency is not reachable"}})
 def readyz(request: Request, settings: SettingsDep):
-    """Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons."""
+    """Database, broker (or embedded worker), default model and the rate limiter's Redis (when one is
+    configured) reachable: 200, else 503 with reasons."""
     def model() -> None:
         read_card(settings.resolve_model(None))
 
@@ -38,6 +39,7 @@ def readyz(request: Request, settings: SettingsDep):
         "database": _check(lambda: ping(settings)),
         "broker": _check(request.app.state.dispatcher.ping),
         "model": _check(model),
+        "rate_limiter": request.app.state.limiter.status(),
     }
     ok = all(v == "ok" for v in checks.values())
     body = Ready(status="ready" if ok else "not_ready", mode="embedded" if settings.embedded else "service",

@@ -34,7 +34,7 @@ def reads_keyed(settings: Settings) -> bool:
 
 
 def rate_limit_url(settings: Settings) -> str | None:
-    """Redis URL of the rate limiter (`SANDGEN_REDIS_URL`, else the broker's), None = no rate limit."""
+    """Redis URL of the rate limiter (`SANDGEN_REDIS_URL`, else the broker's), None = counted in the API process."""
     url = settings.sandgen_redis_url or settings.celery_broker_url
     return url if url and url.startswith(("redis://", "rediss://", "unix://")) else None
 

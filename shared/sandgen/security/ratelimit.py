@@ -1,17 +1,24 @@
-"""Requests per key per minute, counted in Redis (a sliding window: exact, shared by all API processes).
+"""Requests per key per minute (and failed authentications per address and key prefix), counted in
+a sliding window: exact, in Redis (shared by all API processes) or in the API process itself.
 
-Each allowed request adds one member to a sorted set `sandgen:rl:<key id>` scored by the Redis
+Each counted request adds one member to a sorted set `sandgen:rl:<bucket>` scored by the Redis
 server's clock (ms), so API processes on several machines agree. One Lua script trims, counts and
-adds atomically. When Redis cannot be reached the limiter lets the request through (availability of
-the catalog over strict limiting) and says so in its result.
+adds atomically. `check_rate` reports an unreachable Redis as `degraded`; `Limiter` then counts in
+the process instead (never no limit), as it always does when no Redis is configured.
 """
 
 from __future__ import annotations
 
+import logging
 import math
+import threading
+import time
 import uuid
+from collections import deque
 from dataclasses import dataclass
 from functools import lru_cache
+
+log = logging.getLogger("sandgen.security")
 
 WINDOW_S = 60.0
 KEY_PREFIX = "sandgen:rl:"
@@ -28,6 +35,22 @@ if count < limit then
   redis.call('ZADD', key, now, ARGV[3])
   redis.call('PEXPIRE', key, window_ms)
   return {1, limit - count - 1, 0}
+end
+local oldest = redis.call('ZRANGE', key, 0, 0, 'WITHSCORES')
+return {0, 0, tonumber(oldest[2]) + window_ms - now}
+"""
+
+
+_PEEK = """
+local key = KEYS[1]
+local limit = tonumber(ARGV[1])
+local window_ms = tonumber(ARGV[2])
+local t = redis.call('TIME')
+local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
+redis.call('ZREMRANGEBYSCORE', key, '-inf', now - window_ms)
+local count = redis.call('ZCARD', key)
+if count < limit then
+  return {1, limit - count, 0}
 end
 local oldest = redis.call('ZRANGE', key, 0, 0, 'WITHSCORES')
 return {0, 0, tonumber(oldest[2]) + window_ms - now}
@@ -53,12 +76,13 @@ def redis_client(url: str):
     return redis.Redis.from_url(url, socket_timeout=1.0, socket_connect_timeout=1.0, health_check_interval=30)
 
 
-def check_rate(url: str, key_id: str, limit: int, window_s: float = WINDOW_S) -> RateDecision:
-    """Count one request of `key_id` against `limit` requests per `window_s` seconds.
+def check_rate(url: str, key_id: str, limit: int, window_s: float = WINDOW_S, count: bool = True) -> RateDecision:
+    """Count one request of `key_id` (any bucket name) against `limit` requests per `window_s` seconds.
 
     Parameters
     ----------
-    url : Redis URL; key_id : the API key's id; limit : requests allowed per window (>= 1).
+    url : Redis URL; key_id : the API key's id; limit : requests allowed per window (>= 1);
+    count : False to only look (is the window full?) without counting a request.
 
     Returns
     -------
@@ -70,8 +94,9 @@ def check_rate(url: str, key_id: str, limit: int, window_s: float = WINDOW_S) ->
         raise ValueError("a rate limit is at least 1 request per window")
     client = redis_client(url)
     try:
-        allowed, remaining, retry_ms = client.eval(
-            _SCRIPT, 1, KEY_PREFIX + key_id, int(limit), int(window_s * 1000), uuid.uuid4().hex)
+        args = (1, KEY_PREFIX + key_id, int(limit), int(window_s * 1000))
+        allowed, remaining, retry_ms = (client.eval(_SCRIPT, *args, uuid.uuid4().hex) if count
+                                        else client.eval(_PEEK, *args))
     except (redis.ConnectionError, redis.TimeoutError):
         return RateDecision(allowed=True, remaining=limit, retry_after_s=0, limit=limit, degraded=True)
     retry = max(1, math.ceil(int(retry_ms) / 1000)) if not allowed else 0
@@ -81,3 +106,81 @@ def check_rate(url: str, key_id: str, limit: int, window_s: float = WINDOW_S) ->
 def reset_rate(url: str, key_id: str) -> None:
     """Forget a key's window (tests and `sandgen keys` administration)."""
     redis_client(url).delete(KEY_PREFIX + key_id)
+
+
+class LocalWindow:
+    """The same sliding window, in this process (thread-safe): for the embedded mode, or while Redis is down.
+
+    At most `max_buckets` windows are kept; past that, windows with no request in the last window go
+    first, then the oldest (a flood of new client addresses cannot exhaust memory).
+    """
+
+    def __init__(self, max_buckets: int = 100_000):
+        self.max_buckets = max_buckets
+        self._lock = threading.Lock()
+        self._hits: dict[str, deque] = {}
+
+    def check(self, bucket: str, limit: int, window_s: float = WINDOW_S, count: bool = True) -> RateDecision:
+        if limit < 1:
+            raise ValueError("a rate limit is at least 1 request per window")
+        now = time.monotonic()
+        with self._lock:
+            hits = self._hits.get(bucket)
+            if hits is None:
+                self._make_room(now, window_s)
+                hits = self._hits[bucket] = deque()
+            while hits and hits[0] <= now - window_s:
+                hits.popleft()
+            if len(hits) < limit:
+                if count:
+                    hits.append(now)
+                return RateDecision(allowed=True, remaining=limit - len(hits), retry_after_s=0, limit=limit)
+            retry = max(1, math.ceil(hits[0] + window_s - now))
+            return RateDecision(allowed=False, remaining=0, retry_after_s=retry, limit=limit)
+
+    def _make_room(self, now: float, window_s: float) -> None:
+        if len(self._hits) < self.max_buckets:
+            return
+        for name in [n for n, h in self._hits.items() if not h or h[-1] <= now - window_s]:
+            del self._hits[name]
+        while len(self._hits) >= self.max_buckets:
+            del self._hits[next(iter(self._hits))]
+
+
+class Limiter:
+    """Sliding windows in Redis when a URL is given, else in this process; in this process too while
+    Redis is unreachable (logged once per outage), so limits always hold, per process at worst."""
+
+    def __init__(self, url: str | None):
+        self.url = url
+        self.local = LocalWindow()
+        self._degraded = False
+
+    @property
+    def where(self) -> str:
+        return "redis" if self.url else "in-process"
+
+    def check(self, bucket: str, limit: int, window_s: float = WINDOW_S, count: bool = True) -> RateDecision:
+        if self.url is not None:
+            decision = check_rate(self.url, bucket, limit, window_s, count)
+            if not decision.degraded:
+                if self._degraded:
+                    log.warning("rate limiter: Redis reachable again, counting there")
+                self._degraded = False
+                return decision
+            if not self._degraded:
+                log.warning("rate limiter: Redis unreachable, counting in this API process until it is back")
+            self._degraded = True
+        return self.local.check(bucket, limit, window_s, count)
+
+    def status(self) -> str:
+        """'ok' when limits are counted where configured, else why not (for /readyz)."""
+        if self.url is None:
+            return "ok"
+        import redis
+
+        try:
+            redis_client(self.url).ping()
+            return "ok"
+        except (redis.ConnectionError, redis.TimeoutError) as exc:
+            return f"Redis of the rate limiter unreachable ({type(exc).__name__}): counting per API process"
