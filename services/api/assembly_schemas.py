@@ -62,7 +62,7 @@ class AssemblyRequest(BaseModel):
     shape: ShapeRange | None = None
     container: ContainerSpec = Field(default_factory=ContainerSpec)
     source: Literal["catalog", "reference"] = "catalog"
-    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    seed: int = Field(default=0, ge=0, le=2**31 - 1, strict=True)
     format: Literal["stl", "ply"] = "stl"
 
 

@@ -5,12 +5,15 @@ from __future__ import annotations
 from typing import Annotated, Iterator
 
 from fastapi import Depends, HTTPException, Path, Query, Request
-from pydantic import AfterValidator
+from pydantic import AfterValidator, BeforeValidator
 from sqlalchemy.orm import Session
 
 from sandgen.catalog.queries import FilterError, GrainFilter, parse_cfe
 from sandgen.config import Settings
-from services.api.schemas import printable
+from services.api.schemas import number_text, printable
+
+#: A query number in JSON notation (services.api.schemas.number_text).
+Number = BeforeValidator(number_text)
 
 
 def get_settings(request: Request) -> Settings:
@@ -40,14 +43,14 @@ CFE_HELP = (
 
 
 def grain_filter(
-    d_min: Annotated[float | None, Query(ge=0, description="Smallest D, mm (inclusive).")] = None,
-    d_max: Annotated[float | None, Query(ge=0, description="Largest D, mm (inclusive).")] = None,
-    c_min: Annotated[float | None, Query(ge=0, le=1)] = None,
-    c_max: Annotated[float | None, Query(ge=0, le=1)] = None,
-    f_min: Annotated[float | None, Query(ge=0, le=1)] = None,
-    f_max: Annotated[float | None, Query(ge=0, le=1)] = None,
-    e_min: Annotated[float | None, Query(ge=0, le=1)] = None,
-    e_max: Annotated[float | None, Query(ge=0, le=1)] = None,
+    d_min: Annotated[float | None, Query(ge=0, description="Smallest D, mm (inclusive)."), Number] = None,
+    d_max: Annotated[float | None, Query(ge=0, description="Largest D, mm (inclusive)."), Number] = None,
+    c_min: Annotated[float | None, Query(ge=0, le=1), Number] = None,
+    c_max: Annotated[float | None, Query(ge=0, le=1), Number] = None,
+    f_min: Annotated[float | None, Query(ge=0, le=1), Number] = None,
+    f_max: Annotated[float | None, Query(ge=0, le=1), Number] = None,
+    e_min: Annotated[float | None, Query(ge=0, le=1), Number] = None,
+    e_max: Annotated[float | None, Query(ge=0, le=1), Number] = None,
     cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP), AfterValidator(printable)] = None,
     model: Annotated[str | None, Query(max_length=128, description="Model version."), AfterValidator(printable)] = None,
     job: Annotated[str | None, Query(max_length=36, description="Generation job id."), AfterValidator(printable)] = None,

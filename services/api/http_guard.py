@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import ipaddress
+import json
 import math
 from urllib.parse import parse_qsl
 
@@ -111,6 +112,35 @@ def json_safe(value):
     if isinstance(value, (list, tuple)):
         return [json_safe(v) for v in value]
     return value
+
+
+def is_json(scope) -> bool:
+    """True when a request declares a JSON body (application/json or +json)."""
+    for name, value in scope.get("headers") or ():
+        if name.lower() == b"content-type":
+            media = value.split(b";", 1)[0].strip().lower()
+            return media == b"application/json" or media.endswith(b"+json")
+    return False
+
+
+def duplicate_keys(body: bytes) -> list[str]:
+    """Keys given twice in one object of a JSON document ([] when none, or when it is no valid JSON:
+    the parser of the route then says why)."""
+    repeated: list[str] = []
+
+    def pairs(items):
+        seen = set()
+        for key, _ in items:
+            if key in seen and key not in repeated:
+                repeated.append(key)
+            seen.add(key)
+        return dict(items)
+
+    try:
+        json.loads(body, object_pairs_hook=pairs)
+    except (ValueError, RecursionError):
+        return []
+    return repeated
 
 
 async def _refuse(scope, receive, send, status: int, detail):

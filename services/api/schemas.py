@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import re
 from datetime import datetime, timezone
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, AwareDatetime, BaseModel, ConfigDict, Field, field_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator
 
 from sandgen.config import MAX_GENERATE_N
 
@@ -27,6 +28,23 @@ def printable(value: str | None) -> str | None:
 #: A request's free text: printable characters only (a NUL reaching PostgreSQL is a 500).
 Text = Annotated[str, AfterValidator(printable)]
 
+_INTEGER = re.compile(r"[+-]?[0-9]+")
+_NUMBER = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
+
+
+def integer_text(value):
+    """A query integer as plain decimal digits (Python's int() also takes `1_0`, ` 10 `)."""
+    if isinstance(value, str) and not _INTEGER.fullmatch(value):
+        raise ValueError("must be a decimal integer")
+    return value
+
+
+def number_text(value):
+    """A query number in JSON's notation (no `1_0`, `nan`, `inf`, `0x10`, spaces)."""
+    if isinstance(value, str) and not _NUMBER.fullmatch(value):
+        raise ValueError("must be a decimal number")
+    return value
+
 
 def _utc(value: datetime | None) -> datetime | None:
     """SQLite hands back naive datetimes: they are UTC."""
@@ -40,9 +58,11 @@ class GenerateRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    n: int = Field(ge=1, le=MAX_GENERATE_N, description=f"Number of grains, 1 to {MAX_GENERATE_N}.")
-    seed: int | None = Field(default=None, ge=0, le=2**31 - 1, description="Job seed (random when omitted).")
-    steps: int | None = Field(default=None, ge=1, le=MAX_STEPS, description="Denoising steps (model default when omitted).")
+    # strict: a JSON integer, not `true` or `1.0` (lax parsing took `true` as 1)
+    n: int = Field(ge=1, le=MAX_GENERATE_N, strict=True, description=f"Number of grains, 1 to {MAX_GENERATE_N}.")
+    seed: int | None = Field(default=None, ge=0, le=2**31 - 1, strict=True, description="Job seed (random when omitted).")
+    steps: int | None = Field(default=None, ge=1, le=MAX_STEPS, strict=True,
+                              description="Denoising steps (model default when omitted).")
     sampler: SamplerName | None = Field(default=None, description="Sampler (model default when omitted).")
     backend: Literal["onnx", "torch"] | None = Field(default=None, description="Inference backend (default onnx).")
     model: Text | None = Field(default=None, max_length=128, description="Model name (default: the served model).")

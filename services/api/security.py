@@ -32,7 +32,7 @@ from sandgen.security.quota import QuotaError, claim_job
 from sandgen.security.ratelimit import Limiter
 from sandgen.security.tokens import key_prefix
 from services.api.deps import get_session  # the route's own session dependency: one session per request
-from services.api.http_guard import HttpGuard, json_safe
+from services.api.http_guard import HttpGuard, duplicate_keys, is_json as _is_json, json_safe
 
 log = logging.getLogger("sandgen.security")
 
@@ -192,7 +192,8 @@ def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, sett
 
 class BodySizeLimit:
     """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed), 408 for one
-    that takes over `timeout_s` to arrive.
+    that takes over `timeout_s` to arrive, 422 for a JSON body with a key given twice in one object
+    (the JSON parser would keep the last one silently).
 
     The body is read up to the limit before the app sees it (bounded memory), then replayed.
     """
@@ -229,6 +230,12 @@ class BodySizeLimit:
             if not message.get("more_body", False):
                 break
         body, replayed = b"".join(chunks), False
+        if body and _is_json(scope):
+            repeated = duplicate_keys(body)
+            if repeated:
+                return await self._refuse(scope, receive, send, 422, [
+                    {"loc": ["body", key], "msg": "given more than once in one JSON object; give it once",
+                     "type": "value_error"} for key in repeated])
 
         async def replay():
             nonlocal replayed
@@ -243,8 +250,9 @@ class BodySizeLimit:
         return f"request body larger than {self.max_bytes} bytes"
 
     @staticmethod
-    async def _refuse(scope, receive, send, status: int, detail: str):
-        await JSONResponse({"detail": detail}, status_code=status, headers={"Connection": "close"})(scope, receive, send)
+    async def _refuse(scope, receive, send, status: int, detail):
+        await JSONResponse({"detail": json_safe(detail)}, status_code=status,
+                           headers={"Connection": "close"})(scope, receive, send)
 
 
 def _invalid_request(request: Request, exc: Exception) -> JSONResponse:

@@ -9,6 +9,7 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse
+from pydantic import BeforeValidator
 
 from sandgen.catalog import queries
 from sandgen.catalog.models import is_row_id
@@ -16,7 +17,7 @@ from sandgen.catalog.queries import MAX_PAGE, FilterError
 from services.api import idempotency
 from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
-from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut
+from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, StatsOut, integer_text
 from services.api.security import GenerateKey, claim_grains
 from services.worker.job_maker import create_model_generation_job
 
@@ -74,7 +75,8 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
                              "description": "A page of grains (JSON, or CSV with format=csv)."}})
 def list_grains(
     request: Request, session: SessionDep, flt: FilterDep,
-    limit: Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"Page size, 1 to {MAX_PAGE}.")] = 100,
+    limit: Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"Page size, 1 to {MAX_PAGE}."),
+                     BeforeValidator(integer_text)] = 100,
     cursor: Annotated[str | None, Query(max_length=512, description="next_cursor of the previous page.")] = None,
     order: Annotated[Literal["asc", "desc"], Query(description="Sort by D.")] = "asc",
     format: Annotated[Literal["json", "csv"], Query(description="Response format.")] = "json",

@@ -11,6 +11,7 @@ from ... import errors
 from ...models.assembly_out import AssemblyOut
 from ...models.assembly_request import AssemblyRequest
 from ...models.message import Message
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -18,9 +19,13 @@ from typing import cast
 def _get_kwargs(
     *,
     body: AssemblyRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+    if not isinstance(idempotency_key, Unset):
+        headers["Idempotency-Key"] = idempotency_key
+
 
 
     
@@ -107,15 +112,20 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: AssemblyRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Response[Any | AssemblyOut | Message]:
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
     container; grains the catalog lacks are generated first (counted against the key's queued-grain
-    cap). Poll the returned URL.
+    cap). Poll the returned URL. With an `Idempotency-Key`, the same request sent again gets the
+    first answer and makes no second assembly.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
             return the settled assembly.
 
@@ -130,6 +140,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+idempotency_key=idempotency_key,
 
     )
 
@@ -143,15 +154,20 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: AssemblyRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Any | AssemblyOut | Message | None:
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
     container; grains the catalog lacks are generated first (counted against the key's queued-grain
-    cap). Poll the returned URL.
+    cap). Poll the returned URL. With an `Idempotency-Key`, the same request sent again gets the
+    first answer and makes no second assembly.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
             return the settled assembly.
 
@@ -167,6 +183,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+idempotency_key=idempotency_key,
 
     ).parsed
 
@@ -174,15 +191,20 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: AssemblyRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Response[Any | AssemblyOut | Message]:
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
     container; grains the catalog lacks are generated first (counted against the key's queued-grain
-    cap). Poll the returned URL.
+    cap). Poll the returned URL. With an `Idempotency-Key`, the same request sent again gets the
+    first answer and makes no second assembly.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
             return the settled assembly.
 
@@ -197,6 +219,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+idempotency_key=idempotency_key,
 
     )
 
@@ -210,15 +233,20 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: AssemblyRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Any | AssemblyOut | Message | None:
     """ Create Assembly
 
      Queue an assembly (202): grains matching the size and shape ranges are poured into the
     container; grains the catalog lacks are generated first (counted against the key's queued-grain
-    cap). Poll the returned URL.
+    cap). Poll the returned URL. With an `Idempotency-Key`, the same request sent again gets the
+    first answer and makes no second assembly.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (AssemblyRequest): Pour grains of a targeted size and shape into a container and
             return the settled assembly.
 
@@ -234,5 +262,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+idempotency_key=idempotency_key,
 
     )).parsed

@@ -11,6 +11,7 @@ from ... import errors
 from ...models.generate_request import GenerateRequest
 from ...models.job_out import JobOut
 from ...models.message import Message
+from ...types import UNSET, Unset
 from typing import cast
 
 
@@ -18,9 +19,13 @@ from typing import cast
 def _get_kwargs(
     *,
     body: GenerateRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+    if not isinstance(idempotency_key, Unset):
+        headers["Idempotency-Key"] = idempotency_key
+
 
 
     
@@ -107,13 +112,18 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: GenerateRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Response[Any | JobOut | Message]:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
 
@@ -128,6 +138,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+idempotency_key=idempotency_key,
 
     )
 
@@ -141,13 +152,18 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: GenerateRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Any | JobOut | Message | None:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
 
@@ -163,6 +179,7 @@ def sync(
     return sync_detailed(
         client=client,
 body=body,
+idempotency_key=idempotency_key,
 
     ).parsed
 
@@ -170,13 +187,18 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: GenerateRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Response[Any | JobOut | Message]:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
 
@@ -191,6 +213,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+idempotency_key=idempotency_key,
 
     )
 
@@ -204,13 +227,18 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: GenerateRequest,
+    idempotency_key: None | str | Unset = UNSET,
 
 ) -> Any | JobOut | Message | None:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job.
 
     Args:
+        idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
+            sent again with the same key (and the same body) within 24 h gets the first answer and
+            makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
 
@@ -226,5 +254,6 @@ async def asyncio(
     return (await asyncio_detailed(
         client=client,
 body=body,
+idempotency_key=idempotency_key,
 
     )).parsed

@@ -69,7 +69,8 @@ def sync_detailed(
 ) -> Response[Ready]:
     """ Readyz
 
-     Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons.
+     Database, broker (or embedded worker), default model and the rate limiter's Redis (when one is
+    configured) reachable: 200, else 503 with reasons.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -97,7 +98,8 @@ def sync(
 ) -> Ready | None:
     """ Readyz
 
-     Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons.
+     Database, broker (or embedded worker), default model and the rate limiter's Redis (when one is
+    configured) reachable: 200, else 503 with reasons.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -120,7 +122,8 @@ async def asyncio_detailed(
 ) -> Response[Ready]:
     """ Readyz
 
-     Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons.
+     Database, broker (or embedded worker), default model and the rate limiter's Redis (when one is
+    configured) reachable: 200, else 503 with reasons.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,7 +151,8 @@ async def asyncio(
 ) -> Ready | None:
     """ Readyz
 
-     Database, broker (or embedded worker) and default model reachable: 200, else 503 with reasons.
+     Database, broker (or embedded worker), default model and the rate limiter's Redis (when one is
+    configured) reachable: 200, else 503 with reasons.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
