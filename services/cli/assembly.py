@@ -212,7 +212,44 @@ def bench_assembly(
     emit(report, as_json, "\n".join(lines))
 
 
+def assembly_plan(
+    d_min: float | None = typer.Option(None, "--d-min", help="Smallest grain size D, mm."),
+    d_max: float | None = typer.Option(None, "--d-max", help="Largest grain size D, mm."),
+    c: tuple[float, float] | None = typer.Option(None, "--c", help="Compactness range LO HI."),
+    f: tuple[float, float] | None = typer.Option(None, "--f", help="Flatness range LO HI."),
+    e: tuple[float, float] | None = typer.Option(None, "--e", help="Elongation range LO HI."),
+    diameter: float = typer.Option(1.4, "--diameter", help="Container inner diameter, mm."),
+    height: float = typer.Option(2.5, "--height", help="Container height (fill height), mm."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """What POST /assemblies would generate for these ranges on the current catalog and default model:
+    grains matching now, about needed, the expected match fraction of new grains, grains one job makes."""
+    from sandgen.assembly.deposition import Container
+    from sandgen.assembly.selection import Filters
+    from sandgen.catalog.db import session_scope, upgrade
+    from sandgen.config import Settings
+    from services.worker.assembly_job import MAX_GENERATION_ROUNDS, plan_deficit
+
+    settings = Settings()
+    try:
+        filters = Filters(d_min=d_min, d_max=d_max, c=_range(c), f=_range(f), e=_range(e))
+        container = Container(diameter_mm=diameter, height_mm=height)
+    except ValueError as exc:
+        fail(str(exc))
+    if settings.embedded:
+        upgrade(settings.catalog_url)
+    with session_scope(settings) as s:
+        plan = plan_deficit(s, settings, filters, container)
+    refused = plan.impossible or plan.fraction * plan.n_generate * MAX_GENERATION_ROUNDS < plan.deficit
+    out = {"have": plan.have, "needed": plan.needed, "deficit": plan.deficit, "match_fraction": plan.fraction,
+           "judged_from": plan.basis, "generate": plan.n_generate, "refused_422": refused}
+    emit(out, as_json, f"{plan.have} grains match, about {plan.needed} needed: "
+                       + ("refused (422)" if refused else f"generate {plan.n_generate} "
+                          f"(expected match fraction {plan.fraction:.3g}, from {plan.basis})"))
+
+
 def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
     app.command("assemble")(assemble)
+    app.command("assembly-plan")(assembly_plan)
     bench.command("assembly")(bench_assembly)

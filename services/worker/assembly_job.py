@@ -73,7 +73,8 @@ def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate
         own = session.execute(select(func.count()).select_from(Grain).where(Grain.model_version == version)).scalar_one()
         if own >= deficit.CATALOG_SAMPLE_MIN:
             matching = queries.count_grains(session, replace(flt, model=version))
-            return deficit.MatchEstimate(matching / own, "catalog")
+            # half a grain for none seen: a rare range is not taken for an impossible one too early
+            return deficit.MatchEstimate((matching + 0.5) / (own + 1), "catalog")
     stats = deficit.card_statistics(card)
     if stats is not None:
         return deficit.MatchEstimate(deficit.fraction_from_statistics(stats[0], filters), stats[1])

@@ -3,6 +3,7 @@ deficits are sized by the expected need, impossible ranges are refused, only the
 sees or cancels an object, and cancelling releases the quota. Real app, SQLite catalog, no worker."""
 
 import json
+import math
 import shutil
 
 import pytest
@@ -167,3 +168,20 @@ def test_cancelling_a_job_keeps_the_grains_of_its_running_batch(app):
         statuses = [b.status for b in jobs.job_batches(s, job_id)]
     assert statuses == ["done", "cancelled", "cancelled"]
     assert client.post(f"/jobs/{job_id}:cancel", headers=_h(keys, "bob")).status_code == 409
+
+
+def test_assembly_plan_command_prints_what_a_request_would_generate(tmp_path, f50_card_dir, monkeypatch):
+    from typer.testing import CliRunner
+
+    from services.cli.main import app
+
+    monkeypatch.setenv("SANDGEN_DATA_DIR", str(tmp_path / "plan"))
+    monkeypatch.setenv("SANDGEN_MODEL_DIR", str(f50_card_dir))
+    for var in ("DATABASE_URL", "CELERY_BROKER_URL"):
+        monkeypatch.delenv(var, raising=False)
+    runner = CliRunner()
+    plan = json.loads(runner.invoke(app, ["assembly-plan", "--d-min", "0.2", "--d-max", "0.3", "--json"]).stdout)
+    assert plan["have"] == 0 and plan["judged_from"] == "card:generated" and not plan["refused_422"]
+    assert plan["generate"] == math.ceil(1.2 * plan["needed"] / plan["match_fraction"])
+    rare = json.loads(runner.invoke(app, ["assembly-plan", "--d-min", "5", "--d-max", "6", "--json"]).stdout)
+    assert rare["refused_422"]

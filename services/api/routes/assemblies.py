@@ -60,7 +60,8 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
     if plan.fraction * plan.n_generate * MAX_GENERATION_ROUNDS < plan.deficit:
         raise unprocessable("size", f"about {plan.deficit} more grains are needed; at an expected match fraction "
                             f"of {plan.fraction:.2g} that is more than {MAX_GENERATION_ROUNDS} generation jobs "
-                            f"of {settings.sandgen_max_generate} grains would make", "body")
+                            f"of {settings.sandgen_max_generate} grains would make: generate grains first "
+                            "(POST /grains:generate) or widen the ranges", "body")
     if key is not None:
         queued, cap = room_left(session, key, settings.sandgen_max_queued_grains)
         if queued + plan.n_generate > cap:

@@ -69,7 +69,9 @@ def fraction_from_statistics(stats: dict, filters) -> float:
         return _normal_cdf(math.log(x), mu, sigma)
 
     inside = d_cdf(d_hi) - d_cdf(d_lo)
-    frac = _between(d_cdf, filters.d_min, filters.d_max) / inside if inside > 0 else 0.0
+    lo = filters.d_min if filters.d_min is not None else d_lo
+    hi = filters.d_max if filters.d_max is not None else d_hi
+    frac = _between(d_cdf, lo, hi) / inside if inside > 0 else 0.0
     for axis, rng in (("C", filters.c), ("F", filters.f), ("E", filters.e)):
         if rng is not None:
             m, s = float(shape[f"{axis}_mean"]), float(shape[f"{axis}_std"])
