@@ -61,7 +61,7 @@ CASES = [  # (method, path, kwargs): each one was a 500 on PostgreSQL or when th
 def test_text_with_nul_or_surrogates_is_a_clear_422(keyed_app, catalog_url):
     client, gid = keyed_app
     answers = [getattr(client, method)(path.replace("{gid}", gid), **kw) for method, path, kw in CASES]
-    record_bad_input(f"text_nul_surrogate_{catalog_url.split(':')[0]}", [r.status_code for r in answers])
+    record_bad_input(f"text_nul_surrogate_{catalog_url.split(':')[0].split('+')[0]}", [r.status_code for r in answers])
     for (method, path, _), r in zip(CASES, answers):
         assert r.status_code == 422, (method, path, r.status_code, r.text[:300])
         assert r.json()["detail"], (method, path)
