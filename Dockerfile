@@ -10,7 +10,8 @@ RUN apt-get update && apt-get install -y --no-install-recommends \
 
 WORKDIR /app
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
-    SANDGEN_DATA_DIR=/data SANDGEN_MODEL_DIR=/app/artifacts/models/f50-cpu SANDGEN_HOST=0.0.0.0
+    SANDGEN_DATA_DIR=/data SANDGEN_MODEL_DIR=/app/artifacts/models/f50-cpu SANDGEN_HOST=0.0.0.0 \
+    SANDGEN_ALLOWED_HOSTS=localhost,127.0.0.1,[::1]
 
 # Dependencies first (cached while only the code changes). constraints.txt pins the CPU build of
 # torch: pass the index that serves it with --build-arg PIP_EXTRA_INDEX_URL=...

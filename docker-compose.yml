@@ -56,6 +56,10 @@ services:
   api:
     <<: *sandgen
     command: ["sandgen", "serve", "--host", "0.0.0.0", "--port", "8000"]
+    environment:
+      <<: *sandgen-env
+      # Host names clients use (bound off loopback, the API refuses to start without them): add yours.
+      SANDGEN_ALLOWED_HOSTS: localhost,127.0.0.1,[::1],api
     ports:
       - "8000:8000"
     depends_on:
