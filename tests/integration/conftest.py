@@ -21,6 +21,7 @@ class Deployment:
     name: str
     settings: Settings
     client: object  # sandgen_client.Client or AuthenticatedClient
+    key_id: str | None = None  # the client's API key (service mode): owner of the jobs it may see
 
 
 def _service(tmp_path, model_dir):
@@ -35,12 +36,13 @@ def _service(tmp_path, model_dir):
                             sandgen_model_dir=model_dir, sandgen_task_retries=2, sandgen_retry_backoff_s=0.2)
         upgrade(settings.catalog_url)
         with session_scope(settings) as s:
-            _, token = create_key(s, "integration", ["generate", "read"])
+            key, token = create_key(s, "integration", ["generate", "read"])
+            key_id = key.id
         with CeleryWorker(settings, "generation", log_path=tmp_path / "worker.log") as worker, \
                 ApiServer(settings, log_path=tmp_path / "api.log") as api:
             client = AuthenticatedClient(base_url=api.url, token=token, prefix="", auth_header_name="X-API-Key",
                                          timeout=60.0)
-            yield Deployment("service", settings, client)
+            yield Deployment("service", settings, client, key_id)
             assert worker.alive(), worker.log_tail()
         redis.Redis.from_url(REDIS_URL).flushdb()
 

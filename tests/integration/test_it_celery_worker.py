@@ -11,19 +11,24 @@ from sqlalchemy import func, select
 
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
-from sandgen.catalog.models import Assembly, Grain, JobBatch
+from sandgen.catalog.models import Assembly, Grain, JobBatch, JobOwner
 from sandgen.runtime.seeding import batch_seed
 from services.worker.dispatch import CeleryDispatcher
 
 pytestmark = pytest.mark.integration
 
 
-def _job(settings, n, model=None) -> str:
+def _job(deployment, n, model=None) -> str:
+    """A job made in the catalog, owned by the deployment's key (only its owner sees it through the API)."""
+    settings = deployment.settings
     sizes = jobs.batch_sizes(n, settings.sandgen_batch_size)
     with session_scope(settings) as s:
-        return jobs.create_generation_job(s, n, {"n": n, "seed": 3, "model": model}, "tiny",
-                                          settings.sandgen_batch_size,
-                                          [batch_seed(3, i) for i in range(len(sizes))]).id
+        job_id = jobs.create_generation_job(s, n, {"n": n, "seed": 3, "model": model}, "tiny",
+                                            settings.sandgen_batch_size,
+                                            [batch_seed(3, i) for i in range(len(sizes))]).id
+        if deployment.key_id is not None:
+            s.add(JobOwner(job_id=job_id, api_key_id=deployment.key_id))
+        return job_id
 
 
 def _wait(client, job_id, timeout=180.0):
@@ -54,7 +59,7 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
     settings, client = deployment.settings, deployment.client
     dispatcher = CeleryDispatcher(settings)
 
-    broken = _job(settings, 5, model="vanished-model")  # accepted once, its model gone since
+    broken = _job(deployment, 5, model="vanished-model")  # accepted once, its model gone since
     assembly_id = _waiting_assembly(settings, broken)
     dispatcher.submit_generation(broken)
     job = _wait(client, broken)
@@ -64,7 +69,7 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
         assert (batch.status, batch.attempts) == ("failed", settings.sandgen_task_retries + 1)
     assert _deposition_messages(settings) == [("sandgen.deposit_assembly", repr([assembly_id]))]
 
-    twice = _job(settings, 6)
+    twice = _job(deployment, 6)
     dispatcher.submit_generation(twice)
     dispatcher.app.send_task("sandgen.generate_batch", args=[twice, 0], queue=settings.sandgen_generation_queue)
     job = _wait(client, twice)
@@ -78,7 +83,7 @@ def test_retries_then_failure_and_duplicate_delivery(deployment):
 def test_finished_job_releases_the_assemblies_waiting_for_it(deployment):
     """The batch that finishes a job sends `sandgen.deposit_assembly` to the deposition queue."""
     settings, client = deployment.settings, deployment.client
-    job_id = _job(settings, 3)
+    job_id = _job(deployment, 3)
     assembly_id = _waiting_assembly(settings, job_id)
     CeleryDispatcher(settings).submit_generation(job_id)
     assert _wait(client, job_id).status == "done"
