@@ -28,8 +28,8 @@ def host_name(header: str) -> str | None:
             return None
         name, rest = header[:end + 1], header[end + 1:]
     else:
-        name, _, port = header.partition(":")
-        rest = f":{port}" if _ else ""
+        name, colon, port = header.partition(":")
+        rest = colon + port
     if rest and not (rest.startswith(":") and rest[1:].isdigit()):
         return None
     return name or None
@@ -59,7 +59,9 @@ class HttpGuard:
     """The checks of the module docstring, in that order."""
 
     def __init__(self, app, hosts: list[str] | None, proxies: list):
-        self.app, self.hosts, self.proxies = app, set(hosts) if hosts is not None else None, proxies
+        self.app, self.proxies = app, proxies
+        # an entry may carry a port (`api.lab:443`): names are compared without it
+        self.hosts = {host_name(h) or h for h in hosts} if hosts is not None else None
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
