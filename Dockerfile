@@ -24,7 +24,7 @@ RUN apt-get update && apt-get install -y --no-install-recommends \
 
 WORKDIR /app
 ENV PYTHONDONTWRITEBYTECODE=1 PYTHONUNBUFFERED=1 PIP_NO_CACHE_DIR=1 \
-    SANDGEN_DATA_DIR=/data SANDGEN_HOST=0.0.0.0
+    SANDGEN_DATA_DIR=/data SANDGEN_HOST=0.0.0.0 SANDGEN_ALLOWED_HOSTS=localhost,127.0.0.1,[::1]
 
 # Dependencies first (this layer is reused while the dependency list stays the same). constraints.txt
 # pins the CPU build of torch: pass the index that serves it with --build-arg PIP_EXTRA_INDEX_URL=...

@@ -5,10 +5,10 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from sandgen.geometry.io import DEFAULT_FORMAT
-from services.api.schemas import MeshFormatName
+from services.api.schemas import MeshFormatName, _utc
 
 
 class SizeRange(BaseModel):
@@ -63,15 +63,15 @@ class AssemblyRequest(BaseModel):
     shape: ShapeRange | None = None
     container: ContainerSpec = Field(default_factory=ContainerSpec)
     source: Literal["catalog", "reference"] = "catalog"
-    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    seed: int = Field(default=0, ge=0, le=2**31 - 1, strict=True)
     format: MeshFormatName = Field(default=DEFAULT_FORMAT, description="Mesh format of the bundle.")
 
 
 class AssemblyOut(BaseModel):
-    """An assembly: status (queued, waiting_for_grains, running, done, failed), progress 0..1, metrics."""
+    """An assembly: status (queued, waiting_for_grains, running, done, failed, cancelled), progress 0..1, metrics."""
 
     id: str
-    status: Literal["queued", "waiting_for_grains", "running", "done", "failed"]
+    status: Literal["queued", "waiting_for_grains", "running", "done", "failed", "cancelled"]
     progress: float
     params: dict
     metrics: dict | None = None
@@ -81,3 +81,5 @@ class AssemblyOut(BaseModel):
     updated_at: datetime
     url: str
     bundle_url: str | None = None
+
+    _utc = field_validator("created_at", "updated_at")(lambda cls, v: _utc(v))

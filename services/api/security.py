@@ -1,23 +1,26 @@
 """Access control of the HTTP API: key dependencies, per-key limits, and the protective middleware.
 
 - `require_key(scope)`: a dependency for mutating routes. 401 without a valid key, 403 for a revoked
-  key or one without the scope, 429 + Retry-After over the key's requests per minute. Returns the
-  key's row, or None when keys are not required (embedded default on loopback).
+  key or one without the scope, 429 + Retry-After over the key's requests per minute or after too
+  many failed authentications from the address or for the key prefix. Returns the key's row, or
+  None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
+  in the API process without one (sandgen.security.ratelimit.Limiter).
 - `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
   its grains against the key's queue cap (429 with the figures when over).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
-  reads (when configured), trusted hosts, CORS, the body-size limit (413), JSON-safe 422s, and 503
+  reads (when configured), the HTTP guard (services.api.http_guard), CORS, the body-size limit (413),
+  JSON-safe error answers, and 503
   (never a hang or a 500) when the catalog database cannot be reached.
 """
 
 from __future__ import annotations
 
+import asyncio
 import logging
-import math
 from typing import Annotated, Callable
 
 from fastapi import Depends, FastAPI, HTTPException, Request
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, Response
 from fastapi.security import APIKeyHeader
 from sqlalchemy.orm import Session
 
@@ -26,8 +29,10 @@ from sandgen.config import Settings
 from sandgen.security import policy
 from sandgen.security.keystore import SCOPES, AuthError, authenticate
 from sandgen.security.quota import QuotaError, claim_job
-from sandgen.security.ratelimit import check_rate
+from sandgen.security.ratelimit import Limiter
+from sandgen.security.tokens import key_prefix
 from services.api.deps import get_session  # the route's own session dependency: one session per request
+from services.api.http_guard import HttpGuard, duplicate_keys, is_json as _is_json, json_safe
 
 log = logging.getLogger("sandgen.security")
 
@@ -36,6 +41,8 @@ KEY_HEADER = "X-API-Key"
 DB_RETRY_AFTER_S = 5
 #: Paths never keyed (probes and the API's own documents).
 OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs", "/docs/oauth2-redirect", "/redoc")
+#: Routes of owned objects: they check their viewer against the owner themselves (viewer_key).
+OWNED_PREFIXES = ("/jobs/", "/assemblies/")
 
 api_key_header = APIKeyHeader(name=KEY_HEADER, auto_error=False,
                               description="API key (`sandgen keys create`); required on mutating routes in service mode.")
@@ -45,29 +52,77 @@ def _settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
-def _check(request: Request, session: Session, token: str | None, scope: str) -> ApiKey | None:
-    """Authenticate `token` for `scope` and count the request against the key's rate limit."""
+def _client_address(request: Request) -> str:
+    """The client's address (the peer, or the one a trusted proxy forwarded: services.api.http_guard)."""
+    return request.client.host if request.client else "unknown"
+
+
+def _failure_buckets(request: Request, token: str | None) -> list[str]:
+    """Rate-limit buckets of failed authentications: the client's address and the key prefix tried."""
+    buckets = [f"authfail:addr:{_client_address(request)}"]
+    prefix = key_prefix(token) if isinstance(token, str) else None
+    if prefix:
+        buckets.append(f"authfail:prefix:{prefix}")
+    return buckets
+
+
+def _too_many(decision, detail: str) -> HTTPException:
+    return HTTPException(status_code=429, detail=detail, headers={
+        "Retry-After": str(decision.retry_after_s), "X-RateLimit-Limit": str(decision.limit),
+        "X-RateLimit-Remaining": "0"})
+
+
+def _check(request: Request, session: Session, token: str | None, scope: str | None) -> ApiKey | None:
+    """Authenticate `token` for `scope` and count the request against the key's rate limit.
+
+    Failed authentications (401) are counted per client address and per key prefix: past
+    `SANDGEN_AUTH_FAILURES_PER_MINUTE` in a minute, that address or prefix gets 429 + Retry-After
+    before its key is even checked.
+    """
     settings = _settings(request)
+    limiter = request.app.state.limiter
+    failures = settings.sandgen_auth_failures_per_minute
+    buckets = _failure_buckets(request, token)
+    for bucket in buckets:
+        decision = limiter.check(bucket, failures, count=False)
+        if not decision.allowed:
+            raise _too_many(decision, f"more than {failures} failed authentications in a minute from this "
+                                      "address or for this key prefix: wait before trying again")
     try:
         key = authenticate(session, token, scope)
     except AuthError as exc:
+        if exc.status == 401:
+            for bucket in buckets:
+                limiter.check(bucket, failures)
         headers = {"WWW-Authenticate": KEY_HEADER} if exc.status == 401 else None
         raise HTTPException(status_code=exc.status, detail=exc.message, headers=headers) from None
     if session.dirty:  # last_used_at moved
         session.commit()
-    url = policy.rate_limit_url(settings)
-    if url is not None:
-        limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
-        decision = check_rate(url, key.id, limit)
-        if decision.degraded:
-            log.warning("rate limiter unreachable at %s: request of key %s let through", url, key.prefix)
-        if not decision.allowed:
-            raise HTTPException(
-                status_code=429, detail=f"rate limit of {limit} requests per minute exceeded for this API key",
-                headers={"Retry-After": str(decision.retry_after_s), "X-RateLimit-Limit": str(limit),
-                         "X-RateLimit-Remaining": "0"})
+    limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
+    decision = limiter.check(key.id, limit)
+    if not decision.allowed:
+        raise _too_many(decision, f"rate limit of {limit} requests per minute exceeded for this API key")
     request.state.api_key = key
     return key
+
+
+def report_limiter(app: FastAPI) -> None:
+    """Say at startup where rate limits are counted, and loudly when that is not where they should be."""
+    settings, limiter = _settings_of(app), app.state.limiter
+    if limiter.url is None:
+        level = logging.WARNING if not settings.embedded and policy.keys_required(settings) else logging.INFO
+        log.log(level, "rate limits are counted in this API process (no Redis configured): each API process "
+                "allows the full limit")
+        return
+    status = limiter.status()
+    if status == "ok":
+        log.info("rate limits are counted in Redis")
+    else:
+        log.warning("rate limiter unavailable at startup: %s", status)
+
+
+def _settings_of(app: FastAPI) -> Settings:
+    return app.state.settings
 
 
 def require_key(scope: str) -> Callable[..., ApiKey | None]:
@@ -90,7 +145,17 @@ def require_key(scope: str) -> Callable[..., ApiKey | None]:
     return dependency
 
 
+def viewer_key(request: Request, session: Annotated[Session, Depends(get_session)],
+               token: Annotated[str | None, Depends(api_key_header)]) -> ApiKey | None:
+    """Dependency of the routes of owned objects (jobs, assemblies): any live key, checked against
+    the object's owner by the route (sandgen.security.owners.may_act_on). None when keys are not required."""
+    if not policy.keys_required(_settings(request)):
+        return None
+    return _check(request, session, token, None)
+
+
 GenerateKey = Annotated[ApiKey | None, Depends(require_key("generate"))]
+ViewerKey = Annotated[ApiKey | None, Depends(viewer_key)]
 AssembleKey = Annotated[ApiKey | None, Depends(require_key("assemble"))]
 AdminKey = Annotated[ApiKey | None, Depends(require_key("admin"))]
 
@@ -102,7 +167,9 @@ def read_access(request: Request) -> None:
     are checked by their own `require_key` dependency.
     """
     settings = _settings(request)
-    if request.method not in ("GET", "HEAD") or request.url.path in OPEN_PATHS or not policy.reads_keyed(settings):
+    path = request.url.path
+    if (request.method not in ("GET", "HEAD") or path in OPEN_PATHS or path.startswith(OWNED_PREFIXES)
+            or not policy.reads_keyed(settings)):
         return
     with request.app.state.sessionmaker() as session:
         _check(request, session, request.headers.get(KEY_HEADER), "read")
@@ -124,13 +191,15 @@ def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, sett
 
 
 class BodySizeLimit:
-    """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed).
+    """ASGI middleware: 413 for a request body over `max_bytes` (declared or streamed), 408 for one
+    that takes over `timeout_s` to arrive, 422 for a JSON body with a key given twice in one object
+    (the JSON parser would keep the last one silently).
 
     The body is read up to the limit before the app sees it (bounded memory), then replayed.
     """
 
-    def __init__(self, app, max_bytes: int):
-        self.app, self.max_bytes = app, max_bytes
+    def __init__(self, app, max_bytes: int, timeout_s: float = 30.0):
+        self.app, self.max_bytes, self.timeout_s = app, max_bytes, timeout_s
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
@@ -144,8 +213,13 @@ class BodySizeLimit:
             if too_big:
                 return await self._refuse(scope, receive, send, 413, self._message())
         chunks, size = [], 0
+        deadline = asyncio.get_running_loop().time() + self.timeout_s
         while True:
-            message = await receive()
+            try:
+                message = await asyncio.wait_for(receive(), deadline - asyncio.get_running_loop().time())
+            except (asyncio.TimeoutError, ValueError):
+                return await self._refuse(scope, receive, send, 408,
+                                          f"the request body did not arrive within {self.timeout_s:g} s")
             if message["type"] == "http.disconnect":
                 return
             chunk = message.get("body", b"")
@@ -156,6 +230,12 @@ class BodySizeLimit:
             if not message.get("more_body", False):
                 break
         body, replayed = b"".join(chunks), False
+        if body and _is_json(scope):
+            repeated = duplicate_keys(body)
+            if repeated:
+                return await self._refuse(scope, receive, send, 422, [
+                    {"loc": ["body", key], "msg": "given more than once in one JSON object; give it once",
+                     "type": "value_error"} for key in repeated])
 
         async def replay():
             nonlocal replayed
@@ -170,26 +250,23 @@ class BodySizeLimit:
         return f"request body larger than {self.max_bytes} bytes"
 
     @staticmethod
-    async def _refuse(scope, receive, send, status: int, detail: str):
-        await JSONResponse({"detail": detail}, status_code=status, headers={"Connection": "close"})(scope, receive, send)
-
-
-def _json_safe(value):
-    """Non-finite floats as strings (a request may carry NaN; strict JSON cannot say it back)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return str(value)
-    if isinstance(value, dict):
-        return {k: _json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
-    return value
+    async def _refuse(scope, receive, send, status: int, detail):
+        await JSONResponse({"detail": json_safe(detail)}, status_code=status,
+                           headers={"Connection": "close"})(scope, receive, send)
 
 
 def _invalid_request(request: Request, exc: Exception) -> JSONResponse:
-    """FastAPI's 422, with the offending inputs made JSON-safe (`{"n": NaN}` gave a 500 otherwise)."""
+    """FastAPI's 422, with the offending inputs made JSON-safe (NaN or a lone surrogate gave a 500 otherwise)."""
     from fastapi.encoders import jsonable_encoder
 
-    return JSONResponse({"detail": _json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+    return JSONResponse({"detail": json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+
+
+def _http_error(request: Request, exc: Exception) -> Response:
+    """Starlette's HTTPException answer, its detail made JSON-safe like the 422s."""
+    if exc.status_code in (204, 304):
+        return Response(status_code=exc.status_code, headers=exc.headers)
+    return JSONResponse({"detail": json_safe(exc.detail)}, status_code=exc.status_code, headers=exc.headers)
 
 
 def _database_unavailable(request: Request, exc: Exception) -> JSONResponse:
@@ -241,22 +318,23 @@ def install_security(app: FastAPI, settings: Settings) -> None:
     """
     from sqlalchemy import exc as sa_exc
     from starlette.middleware.cors import CORSMiddleware
-    from starlette.middleware.trustedhost import TrustedHostMiddleware
 
+    app.state.limiter = Limiter(policy.rate_limit_url(settings))
     app.router.dependencies.append(Depends(read_access))
     _document_responses(app, settings)
     from fastapi.exceptions import RequestValidationError
+    from starlette.exceptions import HTTPException as StarletteHTTPException
 
     for error in (sa_exc.OperationalError, sa_exc.InterfaceError, sa_exc.TimeoutError):
         app.add_exception_handler(error, _database_unavailable)
     app.add_exception_handler(RequestValidationError, _invalid_request)
-    # Middleware added last runs first: hosts are checked before CORS and the body is read.
-    app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes)
+    app.add_exception_handler(StarletteHTTPException, _http_error)
+    # Middleware added last runs first: hosts, framing and the query are checked before CORS and the body.
+    app.add_middleware(BodySizeLimit, max_bytes=settings.sandgen_max_body_bytes,
+                       timeout_s=settings.sandgen_body_timeout_s)
     origins = policy.split_csv(settings.sandgen_cors_origins)
     if origins:
         app.add_middleware(CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST", "DELETE"],
                            allow_headers=[KEY_HEADER, "Content-Type"],
                            expose_headers=["Location", "Retry-After", "X-Next-Cursor"])
-    hosts = policy.split_csv(settings.sandgen_allowed_hosts) or ["*"]
-    if hosts != ["*"]:
-        app.add_middleware(TrustedHostMiddleware, allowed_hosts=hosts)
+    app.add_middleware(HttpGuard, hosts=policy.allowed_hosts(settings), proxies=policy.trusted_proxies(settings))

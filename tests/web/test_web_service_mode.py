@@ -7,7 +7,7 @@ import httpx
 from web_helpers import wait_js
 from sandgen.catalog.db import engine_for, upgrade
 from sandgen.catalog.jobs import GrainRecord
-from sandgen.catalog.testing import scratch_postgres, seed_catalog
+from sandgen.testing.catalog import scratch_postgres, seed_catalog
 from sandgen.data.synth import synth_grains
 from sandgen.geometry.metrics import grain_metrics
 from sandgen.config import Settings

@@ -9,14 +9,17 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse
+from pydantic import BeforeValidator
 
 from sandgen.catalog import queries
+from sandgen.catalog.models import is_row_id
 from sandgen.catalog.queries import MAX_PAGE, FilterError
 from sandgen.extras import MissingExtra, require
 from sandgen.geometry.io import DEFAULT_FORMAT, MESH_FORMATS, mesh_bytes
-from services.api.deps import DispatcherDep, FilterDep, SessionDep, SettingsDep, unprocessable
+from services.api import idempotency
+from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, unprocessable
 from services.api.routes.jobs import job_out
-from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, MeshFormatName, StatsOut
+from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, MeshFormatName, StatsOut, integer_text
 from services.api.security import GenerateKey, claim_grains
 from services.worker.job_maker import create_model_generation_job
 
@@ -46,8 +49,10 @@ def grain_out(row, mesh_url: str) -> GrainOut:
 @router.post("/grains:generate", status_code=202, response_model=JobOut, operation_id="generate_grains",
              responses={422: {"description": "Invalid request (n out of range, unknown model, ...)"}})
 def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
-             settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey) -> JobOut:
-    """Queue a generation job of `n` grains (202); poll the returned job URL."""
+             settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey,
+             idempotency_key: idempotency.IdempotencyHeader = None) -> JobOut:
+    """Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
+    the same request sent again gets the first answer and makes no second job."""
     if body.n > settings.sandgen_max_generate:
         raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
     try:
@@ -59,13 +64,17 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
             require("torch", "the torch backend")
         except MissingExtra as exc:
             raise unprocessable("backend", str(exc), "body") from None
+    claimed = idempotency.begin(session, key, idempotency_key, "generate", body)
+    if isinstance(claimed, Response):
+        return claimed
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
     params = body.model_dump() | {"seed": seed}
     job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
     claim_grains(session, key, job.id, body.n, settings)
+    out = job_out(session, job, request)
+    idempotency.finish(claimed, 202, out)
     session.commit()
     dispatcher.submit_generation(job.id)
-    out = job_out(session, job, request)
     response.headers["Location"] = out.url
     return out
 
@@ -75,7 +84,8 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
                              "description": "A page of grains (JSON, or CSV with format=csv)."}})
 def list_grains(
     request: Request, session: SessionDep, flt: FilterDep,
-    limit: Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"Page size, 1 to {MAX_PAGE}.")] = 100,
+    limit: Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"Page size, 1 to {MAX_PAGE}."),
+                     BeforeValidator(integer_text)] = 100,
     cursor: Annotated[str | None, Query(max_length=512, description="next_cursor of the previous page.")] = None,
     order: Annotated[Literal["asc", "desc"], Query(description="Sort by D.")] = "asc",
     format: Annotated[Literal["json", "csv"], Query(description="Response format.")] = "json",
@@ -104,11 +114,11 @@ def list_grains(
 
 @router.get("/grains/{grain_id}", response_model=GrainOut, operation_id="get_grain",
             responses={404: {"description": "No such grain"}})
-def get_grain(grain_id: str, request: Request, session: SessionDep):
+def get_grain(grain_id: GrainId, request: Request, session: SessionDep):
     """One grain's measures and provenance."""
-    grain = queries.get_grain(session, grain_id)
+    grain = queries.get_grain(session, grain_id) if is_row_id(grain_id) else None
     if grain is None:
-        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+        return JSONResponse({"detail": "no grain with this id"}, status_code=404)
     return grain_out(grain, mesh_url_template(request))
 
 
@@ -118,14 +128,14 @@ def get_grain(grain_id: str, request: Request, session: SessionDep):
                                          for f in MESH_FORMATS.values()},
                              "description": "The mesh file, mm."},
                        404: {"description": "No such grain"}})
-def grain_mesh(grain_id: str, session: SessionDep,
+def grain_mesh(grain_id: GrainId, session: SessionDep,
                format: Annotated[MeshFormatName, Query(description="Mesh file format.")] = DEFAULT_FORMAT):
     """The grain's mesh in mm, in one of the mesh formats (binary STL by default)."""
     from sandgen.catalog.storage import decode_mesh
 
-    grain = queries.get_grain(session, grain_id, with_mesh=True)
+    grain = queries.get_grain(session, grain_id, with_mesh=True) if is_row_id(grain_id) else None
     if grain is None:
-        return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
+        return JSONResponse({"detail": "no grain with this id"}, status_code=404)
     vertices, faces = decode_mesh(grain.mesh)
     fmt = MESH_FORMATS[format]
     return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
