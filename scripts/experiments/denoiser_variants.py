@@ -1,6 +1,6 @@
 """Train a variant of the shipped denoiser on the shipped autoencoder, export it, and compare its grains.
 
-    python scripts/experiments/denoiser_variants.py --data data/f50-v1 --out runs/variants/wide \
+    python scripts/experiments/denoiser_variants.py --data data/f50 --out runs/variants/wide \
         --hidden 1024 --steps 14000 --seeds 1,2,3
 
 The shipped model's autoencoder (and its node2vec features) are copied into `--out`; the denoiser is
