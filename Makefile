@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install demo test faults openapi wheel sizes clean
+.PHONY: install demo test faults figures openapi wheel sizes clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -28,6 +28,19 @@ faults: install
 	rm -rf out/reliability
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/security tests/fuzz tests/faults; status=$$?; \
 	$(BIN)/sandgen bench reliability --out out/reliability.json && exit $$status
+
+## The README's cheap figures (minutes): the stand-in's tables, its comparison with real Ottawa sand, the
+## chance figures of a decoded ideal generator and the minimum-sphere timing; JSON under out/figures/.
+FIGURES := out/figures
+figures: install
+	mkdir -p $(FIGURES)
+	$(BIN)/sandgen synth --n 1542 --seed 0 --out $(FIGURES)/synth --json > $(FIGURES)/synth.json
+	$(BIN)/sandgen stats $(FIGURES)/synth --json > $(FIGURES)/synth_stats.json
+	$(BIN)/sandgen compare $(FIGURES)/synth --real ottawa --json > $(FIGURES)/synth_vs_ottawa.json
+	$(BIN)/sandgen synth --n 1542 --seed 0 --calibration paper --out $(FIGURES)/f50-paper --json > /dev/null
+	for s in 0 0.015 0.032; do $(BIN)/python scripts/experiments/decoded_ideal_generator.py \
+	  --reference $(FIGURES)/f50-paper --noise $$s --draws 1000 --json; done > $(FIGURES)/decoded_ideal_generator.jsonl
+	$(BIN)/python scripts/experiments/min_sphere_speed.py --n 300 --rounds 3 --json > $(FIGURES)/min_sphere_speed.json
 
 openapi: install
 	$(BIN)/python -m services.api.openapi_dump openapi.json
