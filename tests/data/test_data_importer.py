@@ -139,7 +139,8 @@ def test_a_fine_copy_of_a_rough_grain_comes_back_close(tmp_path):
         got_mesh = import_mesh(tmp_path / "fine.ply", 1.0)
         truth, got = grain_metrics(v, faces), grain_metrics(got_mesh.vertices, faces)
         assert not got_mesh.holes_closed and got_mesh.parts == 1 and got_mesh.before["n_vertices"] == len(fine.vertices)
-        assert got_mesh.before["volume"] == pytest.approx(truth["volume"], rel=1e-9)  # subdivision is exact
+        # subdivision is exact; the PLY file holds float32 coordinates (relative error up to about 1e-7)
+        assert got_mesh.before["volume"] == pytest.approx(truth["volume"], rel=1e-6)
         assert got["D"] == pytest.approx(truth["D"], rel=1e-6) and 1.0 <= got_mesh.scale < 1.05
         # Restoring D enlarges the whole form by the factor the rays lost at the extremes.
         assert got["volume"] == pytest.approx(truth["volume"], rel=0.1)

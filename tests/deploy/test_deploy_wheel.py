@@ -129,7 +129,7 @@ def test_serve_from_the_wheel_migrates_answers_readyz_and_generates(installed):
             time.sleep(0.3)
         assert ready is not None and ready.status_code == 200, server.stdout.read() if server.poll() is not None else ready
         assert ready.json() == {"status": "ready", "mode": "embedded",
-                                "checks": {"database": "ok", "broker": "ok", "model": "ok"}}
+                                "checks": {"database": "ok", "broker": "ok", "model": "ok", "rate_limiter": "ok"}}
         job = httpx.post(f"{url}/grains:generate", json={"n": 4, "seed": 1}, timeout=10)
         assert job.status_code == 202, job.text
         deadline = time.monotonic() + 120
