@@ -54,7 +54,6 @@ def train_diffusion_cmd(
     steps: Optional[int] = typer.Option(None, help="Override the preset's training steps."),
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
-    loss: Optional[str] = typer.Option(None, help="Override the preset's loss: chamfer, vertex or vertex+chamfer."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),

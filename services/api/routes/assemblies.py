@@ -14,10 +14,10 @@ from sqlalchemy.orm import Session
 
 from sandgen.assembly.catalog_source import container_from_params, filters_from_params
 from sandgen.catalog import jobs
-from sandgen.catalog.models import Assembly, is_row_id
+from sandgen.catalog.models import Assembly
 from sandgen.config import Settings
 from sandgen.security import policy
-from sandgen.security.owners import assembly_owner_id, may_act_on, record_assembly_owner
+from sandgen.security.owners import record_assembly_owner, visible
 from sandgen.security.quota import room_left
 from services.api import idempotency
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
@@ -97,10 +97,7 @@ def create_assembly(body: AssemblyRequest, request: Request, response: Response,
 
 
 def _visible(session: Session, assembly_id: str, key, settings: Settings) -> Assembly | None:
-    a = session.get(Assembly, assembly_id) if is_row_id(assembly_id) else None
-    if a is None or not may_act_on(key, assembly_owner_id(session, assembly_id), policy.keys_required(settings)):
-        return None
-    return a
+    return visible(session, Assembly, assembly_id, key, policy.keys_required(settings))
 
 
 def _none() -> JSONResponse:

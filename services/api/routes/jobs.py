@@ -11,9 +11,9 @@ from fastapi.responses import JSONResponse
 from sqlalchemy.orm import Session
 
 from sandgen.catalog import jobs
-from sandgen.catalog.models import Job, is_row_id
+from sandgen.catalog.models import Job
 from sandgen.security import policy
-from sandgen.security.owners import job_owner_id, may_act_on
+from sandgen.security.owners import visible
 from services.api.deps import DispatcherDep, JobId, SessionDep, SettingsDep
 from services.api.schemas import BatchCounts, JobOut
 from services.api.security import ViewerKey
@@ -35,10 +35,7 @@ def job_out(session: Session, job: Job, request: Request) -> JobOut:
 
 
 def _visible_job(session: Session, job_id: str, key, settings) -> Job | None:
-    job = session.get(Job, job_id) if is_row_id(job_id) else None
-    if job is None or not may_act_on(key, job_owner_id(session, job_id), policy.keys_required(settings)):
-        return None
-    return job
+    return visible(session, Job, job_id, key, policy.keys_required(settings))
 
 
 def _no_job() -> JSONResponse:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import ApiKey, AssemblyOwner, JobOwner
+from sandgen.catalog.models import ApiKey, Assembly, AssemblyOwner, Job, JobOwner, is_row_id
 
 
 def job_owner_id(session: Session, job_id: str) -> str | None:
@@ -23,6 +23,15 @@ def record_assembly_owner(session: Session, assembly_id: str, key: ApiKey | None
     if key is not None:
         session.add(AssemblyOwner(assembly_id=assembly_id, api_key_id=key.id))
         session.flush()
+
+
+def visible(session: Session, model: type[Job] | type[Assembly], row_id: str, key: ApiKey | None,
+            keys_required: bool) -> Job | Assembly | None:
+    """The job or assembly `row_id` when `key` may see it (may_act_on), else None, as for a missing id
+    (an id that is no row id is looked up nowhere)."""
+    row = session.get(model, row_id) if is_row_id(row_id) else None
+    owner = (job_owner_id if model is Job else assembly_owner_id)(session, row_id) if row is not None else None
+    return row if row is not None and may_act_on(key, owner, keys_required) else None
 
 
 def may_act_on(key: ApiKey | None, owner_id: str | None, keys_required: bool) -> bool:
