@@ -1,4 +1,4 @@
-"""`sandgen` commands of the service area: serve, worker, bench catalog."""
+"""`sandgen` commands of the service area: serve, worker, bench catalog, bench pipeline."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     app.command("serve")(serve)
     app.command("worker")(worker)
     bench.command("catalog")(bench_catalog)
+    bench.command("pipeline")(bench_pipeline)
 
 
 def serve(
@@ -61,6 +62,10 @@ def worker(
     unknown = [q for q in names if q not in known]
     if not names or unknown:
         fail(f"unknown queue(s) {', '.join(unknown) or queues!r}; expected {', '.join(sorted(known))}")
+    import os
+
+    # OpenMP pools (torch, PyMeshLab) of the worker's processes get SANDGEN_THREADS threads, not every core.
+    os.environ.setdefault("OMP_NUM_THREADS", str(settings.sandgen_threads))
     from services.worker.celery_app import make_celery
 
     celery = make_celery(settings)
@@ -70,21 +75,62 @@ def worker(
 
 
 def bench_catalog(
-    grains: int = typer.Option(50_000, min=1, help="Synthetic grains to insert."),
+    grains: int = typer.Option(50_000, min=1, help="Stand-in grains to store through the real insert path."),
+    rows: int = typer.Option(None, min=1, help="Instead: synthetic rows to bulk-load with COPY (meshes shared)."),
+    reference_grains: int = typer.Option(2048, min=2, help="With --rows: stand-in grains the rows are drawn from."),
     requests: int = typer.Option(200, min=1, help="Requests per endpoint."),
     database_url: str = typer.Option(None, help="PostgreSQL URL (default: a scratch database on 127.0.0.1)."),
     seed: int = typer.Option(0),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Insert rate and GET /grains, GET /stats latency over a synthetic catalog on PostgreSQL."""
-    from services.api.bench import run_catalog_bench
+    """Insert rate and GET /grains, GET /stats latency over a synthetic catalog on PostgreSQL.
+
+    With --rows, the catalog is N bulk-loaded rows and the queries match 0.1 % to 10 % of them.
+    """
+    from services.api.bench import run_catalog_bench, run_rows_bench
 
     try:
-        result = run_catalog_bench(grains, requests, database_url, seed)
+        if rows is not None:
+            result = run_rows_bench(rows, requests, database_url, seed, reference_grains)
+        else:
+            result = run_catalog_bench(grains, requests, database_url, seed)
     except RuntimeError as exc:
         fail(str(exc))
-    text = (f"insert: {result['insert']['grains_per_s']:.0f} grains/s "
-            f"({result['insert']['bytes_per_grain']:.0f} B mesh per grain)\n"
-            + "\n".join(f"{k}: p50 {v['p50_ms']:.1f} ms, p95 {v['p95_ms']:.1f} ms"
-                        for k, v in result["latency"].items()))
+    latency = "\n".join(f"{k}: p50 {v['p50_ms']:.1f} ms, p95 {v['p95_ms']:.1f} ms" for k, v in result["latency"].items())
+    if rows is not None:
+        text = (f"load: {result['load']['rows_per_s']:.0f} rows/s by COPY, indexes {result['load']['index_build_s']:.0f} s; "
+                f"stored {result['rows_stored']} of {result['rows_expected']}\n" + latency)
+    else:
+        text = (f"insert: {result['insert']['grains_per_s']:.0f} grains/s "
+                f"({result['insert']['bytes_per_grain']:.0f} B mesh per grain)\n" + latency)
     emit(result, as_json, text)
+    if rows is not None and (result["lost"] or result["duplicated"]):
+        raise typer.Exit(1)
+
+
+def bench_pipeline(
+    n: int = typer.Option(5_000, "--n", min=1, help="Grains to generate."),
+    workers: int = typer.Option(1, min=1, help="`sandgen worker` processes (one task at a time each)."),
+    threads: int = typer.Option(None, min=1, help="Compute threads per worker (default: cores / workers)."),
+    steps: int = typer.Option(None, min=1, help="Sampling steps (default: the model's)."),
+    sampler: str = typer.Option(None, help="Sampler (default: the model's)."),
+    seed: int = typer.Option(0),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Grains end to end in service mode (PostgreSQL, Redis, workers and API started here): grains per
+    second from POST to done, seconds per stage summed over the workers, CPU use, grains counted."""
+    from services.api.pipeline_bench import run_pipeline_bench
+
+    try:
+        r = run_pipeline_bench(n, workers, threads, seed, steps, sampler)
+    except RuntimeError as exc:
+        fail(str(exc))
+    stages = ", ".join(f"{k} {v:.1f} s" for k, v in r["stage_s"].items())
+    text = (f"{r['grains']} grains, {r['workers']} worker(s) x {r['threads_per_worker']} thread(s): "
+            f"{r['seconds']:.1f} s, {r['grains_per_s']:.2f} grains/s\n"
+            f"stages (summed over workers): {stages}; queue wait mean {r['queue_wait_s']['mean']:.1f} s\n"
+            f"worker CPU {r['cpu']['workers_s']:.0f} s ({r['cpu']['workers_cores_used']:.2f} cores); "
+            f"stored {r['grains_stored']}, lost {r['lost']}, duplicated {r['duplicated']}")
+    emit(r, as_json, text)
+    if r["lost"] or r["duplicated"] or r["jobs_done"] != r["jobs"]:
+        raise typer.Exit(1)

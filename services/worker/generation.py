@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import socket
+import time
 from functools import lru_cache
 from pathlib import Path
 
@@ -29,12 +30,14 @@ def _sampler(model_dir: str, backend: str, threads: int):
     return load_sampler(Path(model_dir), backend=backend, threads=threads)
 
 
-def sample_batch(settings: Settings, params: dict, n: int, seed: int) -> list[jobs.GrainRecord]:
+def sample_batch(settings: Settings, params: dict, n: int, seed: int,
+                 timings: dict | None = None) -> list[jobs.GrainRecord]:
     """Generate, mesh and measure n grains of one batch.
 
     Parameters
     ----------
-    params : the job's stored request (model, backend, steps, sampler); seed : the batch seed.
+    params : the job's stored request (model, backend, steps, sampler); seed : the batch seed;
+    timings : dict to which the seconds per stage are added (sandgen.runtime.pipeline.make_grains).
 
     Returns
     -------
@@ -44,7 +47,8 @@ def sample_batch(settings: Settings, params: dict, n: int, seed: int) -> list[jo
 
     model_dir = settings.resolve_model(params.get("model"))
     sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads)
-    grains = pipeline.make_grains(sampler, n, seed, steps=params.get("steps"), sampler_name=params.get("sampler"))
+    grains = pipeline.make_grains(sampler, n, seed, steps=params.get("steps"), sampler_name=params.get("sampler"),
+                                  timings=timings)
     return [jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains]
 
 
@@ -66,15 +70,24 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
             return None
         job = s.get(Job, job_id)
         params, n, seed = dict(job.params), batch.n, batch.seed
-    records = sample_batch(settings, params, n, seed)
+    timings: dict = {}
+    records = sample_batch(settings, params, n, seed, timings)
+    t0 = time.perf_counter()
+    meshes = jobs.encode_meshes(records)
+    t1 = time.perf_counter()
     try:
         with session_scope(settings) as s:
-            inserted = jobs.complete_batch(s, job_id, batch_index, records)
+            inserted = jobs.complete_batch(s, job_id, batch_index, records, meshes)
     except IntegrityError as exc:  # a concurrent run of the same batch committed first
         if jobs.insert_is_duplicate(exc):
             return None
         raise
-    return len(records) if inserted else None
+    if not inserted:
+        return None
+    timings |= {"encode": t1 - t0, "insert": time.perf_counter() - t1}
+    with session_scope(settings) as s:
+        jobs.record_timings(s, job_id, batch_index, timings)
+    return len(records)
 
 
 def record_failure(settings: Settings, job_id: str, batch_index: int, error: BaseException, final: bool) -> None:

@@ -125,3 +125,26 @@ def test_assemblies_ready_to_run(catalog_settings):
         assert set(jobs.assemblies_ready(s)) == {ids["queued"], ids["after_done"], ids["after_failed"]}
         assert jobs.assemblies_waiting_for(s, running_job) == [ids["still_waiting"]]
         assert jobs.assemblies_waiting_for(s, done_job) == [ids["after_done"]]
+
+
+def test_batch_rows_go_in_at_once_and_a_second_copy_is_refused(catalog_settings, catalog_grains):
+    """complete_batch writes the batch with one COPY (PostgreSQL) or multi-row INSERT (SQLite); the
+    (job, batch, sample) key turns a second write of the same grains into IntegrityError."""
+    from sandgen.catalog.models import sample_bucket, utcnow
+
+    job_id = _job(catalog_settings, n=4)
+    records = _records(catalog_grains, 4)
+    with session_scope(catalog_settings) as s:
+        assert jobs.complete_batch(s, job_id, 0, records, jobs.encode_meshes(records))
+    with session_scope(catalog_settings) as s:
+        rows = s.execute(select(Grain.id, Grain.sample_bucket, Grain.d).where(Grain.job_id == job_id)
+                         .order_by(Grain.sample_index)).all()
+    assert [r.sample_bucket for r in rows] == [sample_bucket(r.id) for r in rows]
+    assert [r.d for r in rows] == [float(g.metrics["D"]) for g in records]
+    again = [jobs.grain_row(jobs.new_id(), "v-test", job_id, 0, g.sample_index, 0, jobs.metric_values(g.metrics),
+                            b"mesh", utcnow()) for g in records]
+    with pytest.raises(IntegrityError) as err:
+        with session_scope(catalog_settings) as s:
+            jobs.insert_rows(s, again)
+    assert jobs.insert_is_duplicate(err.value)
+    assert _grain_count(catalog_settings, job_id) == 4

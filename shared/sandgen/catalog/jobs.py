@@ -6,12 +6,19 @@ from dataclasses import dataclass
 from datetime import timedelta
 from pathlib import Path
 
-from sqlalchemy import func, select, update
+from sqlalchemy import func, insert, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, utcnow
+from sandgen.catalog.models import Assembly, Grain, Job, JobBatch, new_id, sample_bucket, utcnow
 from sandgen.catalog.storage import encode_mesh
+
+#: Grain columns filled from a grain's metrics: column -> grain_metrics key (one entry per descriptor).
+METRIC_COLUMNS = {"d": "D", "c": "C", "f": "F", "e": "E", "volume": "volume", "area": "area",
+                  "watertight": "watertight", "n_vertices": "n_vertices"}
+#: Every column a stored grain row carries, in COPY order.
+ROW_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", *METRIC_COLUMNS,
+               "mesh", "created_at", "sample_bucket")
 
 
 @dataclass(frozen=True)
@@ -101,8 +108,58 @@ def _refresh_job(session: Session, job: Job) -> None:
         job.status, job.finished_at = "failed", utcnow()
 
 
-def complete_batch(session: Session, job_id: str, batch_index: int, grains: list[GrainRecord]) -> bool:
+def encode_meshes(grains: list[GrainRecord]) -> list[bytes]:
+    """The stored bytes of each grain's mesh (sandgen.catalog.storage.encode_mesh)."""
+    return [encode_mesh(g.vertices, g.faces) for g in grains]
+
+
+def _metric_value(column: str, value):
+    kind = Grain.__table__.c[column].type.python_type
+    return kind(value)
+
+
+def metric_values(metrics: dict) -> tuple:
+    """A grain's METRIC_COLUMNS values, typed as their columns."""
+    return tuple(_metric_value(col, metrics[key]) for col, key in METRIC_COLUMNS.items())
+
+
+def grain_row(grain_id: str, model_version: str, job_id: str | None, batch_index: int, sample_index: int,
+              seed: int, metrics: tuple, mesh: bytes, created_at) -> tuple:
+    """One row in ROW_COLUMNS order (metrics: metric_values)."""
+    return (grain_id, model_version, job_id, batch_index, sample_index, seed, *metrics, mesh, created_at,
+            sample_bucket(grain_id))
+
+
+def insert_rows(session: Session, rows) -> None:
+    """Insert grain rows (ROW_COLUMNS tuples) in the session's transaction: COPY on PostgreSQL,
+    one multi-row INSERT elsewhere.
+
+    Raises
+    ------
+    IntegrityError when a row breaks a constraint (the (job, batch, sample) uniqueness included).
+    """
+    conn = session.connection()
+    if conn.dialect.name != "postgresql":
+        session.execute(insert(Grain), [dict(zip(ROW_COLUMNS, r)) for r in rows])
+        return
+    import psycopg
+
+    sql = f"COPY grains ({', '.join(ROW_COLUMNS)}) FROM STDIN"
+    try:
+        with conn.connection.driver_connection.cursor() as cur, cur.copy(sql) as copy:
+            for row in rows:
+                copy.write_row(row)
+    except psycopg.errors.IntegrityError as exc:  # raised by the driver: give it SQLAlchemy's type
+        raise IntegrityError(sql, None, exc) from exc
+
+
+def complete_batch(session: Session, job_id: str, batch_index: int, grains: list[GrainRecord],
+                   meshes: list[bytes] | None = None) -> bool:
     """Insert a batch's grains and mark it done, in the caller's transaction; idempotent.
+
+    Parameters
+    ----------
+    meshes : the grains' stored mesh bytes when already encoded (encode_meshes), else encoded here.
 
     Returns
     -------
@@ -114,18 +171,20 @@ def complete_batch(session: Session, job_id: str, batch_index: int, grains: list
         raise LookupError(f"no batch {batch_index} of job {job_id}")
     if batch.status == "done":
         return False
-    session.add_all(
-        Grain(model_version=job.model_version, job_id=job_id, batch_index=batch_index,
-              sample_index=g.sample_index, seed=batch.seed,
-              d=float(g.metrics["D"]), c=float(g.metrics["C"]), f=float(g.metrics["F"]), e=float(g.metrics["E"]),
-              volume=float(g.metrics["volume"]), area=float(g.metrics["area"]),
-              watertight=bool(g.metrics["watertight"]), n_vertices=int(g.metrics["n_vertices"]),
-              mesh=encode_mesh(g.vertices, g.faces))
-        for g in grains
-    )
-    batch.status, batch.finished_at, batch.error = "done", utcnow(), None
+    meshes = encode_meshes(grains) if meshes is None else meshes
+    now = utcnow()
+    insert_rows(session, [grain_row(new_id(), job.model_version, job_id, batch_index, g.sample_index, batch.seed,
+                                    metric_values(g.metrics), mesh, now)
+                          for g, mesh in zip(grains, meshes, strict=True)])
+    batch.status, batch.finished_at, batch.error = "done", now, None
     _refresh_job(session, job)
     return True
+
+
+def record_timings(session: Session, job_id: str, batch_index: int, timings: dict) -> None:
+    """Store a finished batch's stage times (seconds by stage name)."""
+    session.execute(update(JobBatch).where(JobBatch.job_id == job_id, JobBatch.batch_index == batch_index)
+                    .values(timings={k: round(float(v), 6) for k, v in timings.items()}))
 
 
 def fail_batch(session: Session, job_id: str, batch_index: int, error: str, final: bool) -> None:

@@ -19,6 +19,7 @@ from sqlalchemy import (
     Index,
     Integer,
     LargeBinary,
+    SmallInteger,
     String,
     Text,
     UniqueConstraint,
@@ -80,12 +81,24 @@ class JobBatch(Base):
     worker: Mapped[str | None] = mapped_column(String(255), nullable=True)
     started_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
     finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
+    #: Seconds the batch spent per stage (sample, decode, mesh, measure, encode, insert), set when done.
+    timings: Mapped[dict | None] = mapped_column(JSON, nullable=True)
 
     __table_args__ = (Index("ix_job_batches_status", "status"),)
 
 
+#: Sample buckets of the grains: a grain's bucket comes from its random id, so the grains of buckets
+#: 0..k-1 are a uniform random sample of k / SAMPLE_BUCKETS of any filtered set (sandgen.catalog.stats).
+SAMPLE_BUCKETS = 1024
+
+
+def sample_bucket(grain_id: str) -> int:
+    """The sample bucket of a grain id (its first four hex digits, modulo SAMPLE_BUCKETS)."""
+    return int(grain_id[:4], 16) % SAMPLE_BUCKETS
+
+
 class Grain(Base):
-    """One catalogued grain: its measures and its mesh (zlib-compressed binary PLY, mm)."""
+    """One catalogued grain: its measures and its mesh (sandgen.catalog.storage encodings, mm)."""
 
     __tablename__ = "grains"
 
@@ -105,6 +118,7 @@ class Grain(Base):
     n_vertices: Mapped[int] = mapped_column(Integer)
     mesh: Mapped[bytes] = mapped_column(LargeBinary, deferred=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    sample_bucket: Mapped[int] = mapped_column(SmallInteger, server_default="0")
 
     __table_args__ = (
         UniqueConstraint("job_id", "batch_index", "sample_index", name="uq_grains_job_batch_sample"),
@@ -113,6 +127,8 @@ class Grain(Base):
         Index("ix_grains_d", "d", "id", postgresql_include=["c", "f", "e"]),
         Index("ix_grains_model_d", "model_version", "d", "id"),
         Index("ix_grains_c", "c"),
+        # Sampled statistics of large matches read buckets 0..k-1 of a D range without the heap.
+        Index("ix_grains_sample_d", "sample_bucket", "d", postgresql_include=["c", "f", "e"]),
     )
 
 

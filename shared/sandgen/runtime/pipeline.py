@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,6 +36,27 @@ def _redraw_seed(seed: int, index: int, attempt: int) -> int:
     return int(np.random.SeedSequence([int(seed), int(index), int(attempt), 0x5EED]).generate_state(1)[0])
 
 
+@contextmanager
+def _timed(timings: dict | None, stage: str):
+    """Add the block's wall time to timings[stage] (seconds), when timings is a dict."""
+    t0 = time.perf_counter()
+    try:
+        yield
+    finally:
+        if timings is not None:
+            timings[stage] = timings.get(stage, 0.0) + time.perf_counter() - t0
+
+
+def _sample_points(sampler: Sampler, n: int, seed: int, steps, sampler_name, batch_size: int, progress: bool,
+                   timings: dict | None) -> np.ndarray:
+    """Sampler.sample, its two stages (latents by diffusion, decoding) timed apart."""
+    rng = np.random.default_rng(seed)
+    with _timed(timings, "sample"):
+        latents = sampler.sample_latents(n, rng, steps, sampler_name, batch_size, progress)
+    with _timed(timings, "decode"):
+        return sampler.decode_mm(latents)
+
+
 def make_grains(
     sampler: Sampler | None,
     n: int,
@@ -44,6 +67,7 @@ def make_grains(
     model_dir=None,
     batch_size: int = 128,
     progress: bool = False,
+    timings: dict | None = None,
 ) -> list[Grain]:
     """Sample n grains, mesh and measure each; a grain whose meshing fails is redrawn.
 
@@ -51,7 +75,8 @@ def make_grains(
     ----------
     sampler : a loaded Sampler, or None to load one for `model_dir` with `backend`.
     n : grains; seed : the draw's seed (same seed, same grains); steps, sampler_name : sampling
-    settings (defaults from model.json); batch_size : grains per network call.
+    settings (defaults from model.json); batch_size : grains per network call; timings : a dict to
+    which the seconds spent per stage are added (sample, decode, mesh, measure; redraws included).
 
     Returns
     -------
@@ -63,17 +88,20 @@ def make_grains(
 
     if sampler is None:
         sampler = load_sampler(model_dir, backend=backend)
-    points = sampler.sample(n, seed, steps=steps, sampler=sampler_name, batch_size=batch_size, progress=progress)
+    points = _sample_points(sampler, n, seed, steps, sampler_name, batch_size, progress, timings)
     grains = []
     for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
         pts = points[i]
         for attempt in range(MAX_TRIES + 1):
-            mesh = mesh_points(pts)
+            with _timed(timings, "mesh"):
+                mesh = mesh_points(pts)
             if mesh.outcome != "failed":
                 break
             if attempt == MAX_TRIES:
                 raise RuntimeError(f"grain {i} of seed {seed}: meshing failed {MAX_TRIES + 1} times")
-            pts = sampler.sample(1, _redraw_seed(seed, i, attempt), steps=steps, sampler=sampler_name)[0]
-        metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
+            pts = _sample_points(sampler, 1, _redraw_seed(seed, i, attempt), steps, sampler_name, batch_size,
+                                 False, timings)[0]
+        with _timed(timings, "measure"):
+            metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
         grains.append(Grain(pts, mesh.vertices, mesh.faces, metrics, mesh.outcome, i))
     return grains

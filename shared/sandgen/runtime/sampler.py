@@ -26,8 +26,6 @@ def _torch_backend(model_dir: Path, card: dict, threads: int | None):
     from sandgen.model.card import load_weights
     from sandgen.model.denoisers import build_denoiser
 
-    if threads:
-        torch.set_num_threads(threads)
     feats_dims = np.load(model_dir / "node2vec.npy").shape[1]
     ae = load_weights(PointAutoencoder(n_points=card["n_points"], in_channels=3 + feats_dims), model_dir / "autoencoder.pt")
     net = load_weights(build_denoiser(card["denoiser"]), model_dir / "denoiser.pt")
@@ -50,6 +48,9 @@ def _onnx_backend(model_dir: Path, card: dict, threads: int | None):
     if threads:
         opts.intra_op_num_threads = threads
         opts.inter_op_num_threads = 1
+    # Idle intra-op threads sleep instead of spinning: with one worker per core, spinning threads take
+    # CPU from the other workers (docs/experiments.md, "onnxruntime thread spinning").
+    opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
     den = ort.InferenceSession(str(model_dir / "denoiser.onnx"), opts, providers=["CPUExecutionProvider"])
     dec = ort.InferenceSession(str(model_dir / "decoder.onnx"), opts, providers=["CPUExecutionProvider"])
 
@@ -69,7 +70,7 @@ class Sampler:
     Parameters
     ----------
     model_dir : the model directory; backend : "onnx" (default runtime) or "torch" (reference);
-    threads : intra-op threads of the backend (None: its default).
+    threads : compute threads of the backend and of torch in this process (None: their defaults).
     """
 
     def __init__(self, model_dir: str | Path, backend: str = "onnx", threads: int | None = None):
@@ -85,6 +86,8 @@ class Sampler:
         self.model_version = self.card.get("version", "unknown")
         self.diffusion = GaussianDiffusion(linear_betas(self.card["diffusion"]["timesteps"]))
         self.latent_mean = np.load(self.model_dir / self.card["latent_mean"]).astype(np.float32)
+        if threads:  # torch's own ops between network calls too (its default is every core)
+            torch.set_num_threads(threads)
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
