@@ -123,12 +123,30 @@ class ShapeStats(BaseModel):
     E_std: float
 
 
+class StatsBounds(BaseModel):
+    """Interval [lo, hi] of each figure that holds its exact value at the stated confidence."""
+
+    count: list[int]
+    size: dict[str, list[float]]
+    shape: dict[str, list[float]]
+
+
 class StatsOut(BaseModel):
-    """The paper's size and shape table for the filtered grains (size and shape null when count is 0)."""
+    """The paper's size and shape table for the filtered grains (size and shape null when count is 0).
+
+    `method` is `exact` up to 10,000 matching grains; above, `sampled`: the figures are estimated from
+    a uniform random sample (`sample_fraction` of the matching grains, `sample_size` of them) and
+    `bounds` gives each figure's interval at `confidence`; min and max are exact.
+    """
 
     count: int
     size: SizeStats | None
     shape: ShapeStats | None
+    method: Literal["exact", "sampled"] = "exact"
+    sample_fraction: float | None = None
+    sample_size: int | None = None
+    confidence: float | None = None
+    bounds: StatsBounds | None = None
 
 
 class Health(BaseModel):

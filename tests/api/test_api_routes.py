@@ -83,7 +83,9 @@ def test_stats_equal_the_geometry_summary_of_the_filtered_set(client, api_catalo
     assert got["count"] == want["count"] == keep.sum()
     for part in ("size", "shape"):
         assert got[part] == pytest.approx(want[part], rel=1e-9)
-    assert client.get("/stats", params={"d_min": 9}).json() == {"count": 0, "size": None, "shape": None}
+    assert client.get("/stats", params={"d_min": 9}).json() == {
+        "count": 0, "size": None, "shape": None, "method": "exact", "sample_fraction": None, "sample_size": None,
+        "confidence": None, "bounds": None}
 
 
 def test_health_and_readiness_reasons(client):

@@ -87,7 +87,8 @@ def test_stats_equal_the_geometry_summary(seeded):
     for part in ("size", "shape"):
         for key, value in want[part].items():
             assert got[part][key] == pytest.approx(value, rel=1e-12), key
-    assert empty == {"count": 0, "size": None, "shape": None}
+    assert empty == {"count": 0, "size": None, "shape": None, "method": "exact"}
+    assert got["method"] == "exact"
 
 
 def test_parse_cfe():

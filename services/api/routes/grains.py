@@ -118,7 +118,7 @@ def grain_mesh(grain_id: str, session: SessionDep,
     grain = queries.get_grain(session, grain_id, with_mesh=True)
     if grain is None:
         return JSONResponse({"detail": f"no grain {grain_id}"}, status_code=404)
-    vertices, faces = decode_mesh(grain.mesh)
+    vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
     fmt = MESH_FORMATS[format]
     return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}{fmt.suffix}"'})

@@ -10,12 +10,16 @@ import numpy as np
 from sqlalchemy import Select, and_, func, or_, select
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Grain
+from sandgen.catalog.models import SAMPLE_BUCKETS, Grain
 
 #: Columns of a grain listing (everything but the mesh), in CSV order.
 LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed",
                    "d", "c", "f", "e", "volume", "area", "watertight", "n_vertices", "created_at")
 MAX_PAGE = 1000
+#: GET /stats answers exactly when at most this many grains match; above, from a sample of them.
+EXACT_LIMIT = 10_000
+#: Grains a sampled answer reads (about; the sample is whole buckets).
+SAMPLE_TARGET = 10_000
 
 
 class FilterError(ValueError):
@@ -172,7 +176,7 @@ def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
     mode; measured with `sandgen bench catalog`), and it stays in the session's transaction.
     """
     conn = session.connection()
-    compiled = stmt.compile(dialect=conn.dialect)
+    compiled = stmt.compile(dialect=conn.dialect, compile_kwargs={"render_postcompile": True})
     params = compiled.params
     if compiled.positional:
         params = tuple(params[name] for name in compiled.positiontup)
@@ -185,26 +189,65 @@ def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
         cursor.close()
 
 
-def measures(session: Session, flt: GrainFilter) -> dict[str, np.ndarray]:
-    """D, C, F, E of every grain matching the filter, as (N,) float64 arrays (D in mm)."""
-    rows = _driver_rows(session, where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt))
-    a = np.array(rows, dtype=np.float64).reshape(-1, 4)
+def measures(session: Session, flt: GrainFilter, buckets: int | None = None, limit: int | None = None
+             ) -> dict[str, np.ndarray]:
+    """D, C, F, E of the grains matching the filter, as (N,) float64 arrays (D in mm).
+
+    Parameters
+    ----------
+    buckets : only grains of sample buckets 0..buckets-1 (a uniform sample of buckets / SAMPLE_BUCKETS);
+    limit : read at most this many grains (any of them).
+    """
+    stmt = where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)
+    if buckets is not None:
+        # One index descent per bucket on (sample_bucket, d): each reads only its bucket's D range.
+        stmt = stmt.where(Grain.sample_bucket.in_(list(range(buckets))))
+    if limit is not None:
+        stmt = stmt.limit(limit)
+    a = np.array(_driver_rows(session, stmt), dtype=np.float64).reshape(-1, 4)
     return {"D": a[:, 0], "C": a[:, 1], "F": a[:, 2], "E": a[:, 3]}
 
 
+def _exact(m: dict[str, np.ndarray]) -> dict:
+    from sandgen.geometry.stats import summary
+
+    if len(m["D"]) == 0:
+        return {"count": 0, "size": None, "shape": None, "method": "exact"}
+    return summary(m["D"], m["C"], m["F"], m["E"]) | {"method": "exact"}
+
+
 def filtered_stats(session: Session, flt: GrainFilter) -> dict:
-    """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary).
+    """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary keys).
+
+    Up to EXACT_LIMIT matching grains it is exact. Above, it is estimated from the grains of the
+    first k sample buckets (k chosen from bucket 0's count so that about SAMPLE_TARGET grains are
+    read), with each figure's bounds at sandgen.catalog.sampling.CONFIDENCE; min and max stay exact.
+    Bucket 0's count comes first: when it shows far more than EXACT_LIMIT grains (over 3 times), the
+    exact attempt is skipped.
 
     Returns
     -------
-    {"count": N, "size": {...} or None, "shape": {...} or None} (None when no grain matches).
+    {"count", "size" or None, "shape" or None, "method": "exact" | "sampled"}, and when sampled
+    "sample_fraction", "sample_size", "confidence", "bounds" (sandgen.catalog.sampling.sampled_summary).
     """
-    from sandgen.geometry.stats import summary
+    from sandgen.catalog.sampling import CONFIDENCE, sampled_summary
 
-    m = measures(session, flt)
-    if len(m["D"]) == 0:
-        return {"count": 0, "size": None, "shape": None}
-    return summary(m["D"], m["C"], m["F"], m["E"])
+    probe = int(session.execute(where(select(func.count()).select_from(Grain), flt)
+                                .where(Grain.sample_bucket == 0)).scalar_one())
+    if probe * SAMPLE_BUCKETS <= 3 * EXACT_LIMIT:  # else far more than EXACT_LIMIT match: skip the attempt
+        m = measures(session, flt, limit=EXACT_LIMIT + 1)
+        if len(m["D"]) <= EXACT_LIMIT:
+            return _exact(m)
+    buckets = SAMPLE_BUCKETS if probe == 0 else min(SAMPLE_BUCKETS, -(-SAMPLE_TARGET // probe))
+    if buckets >= SAMPLE_BUCKETS:
+        return _exact(measures(session, flt))
+    sample = measures(session, flt, buckets=buckets)
+    if len(sample["D"]) < 2:
+        return _exact(measures(session, flt))
+    lo, hi = session.execute(where(select(func.min(Grain.d), func.max(Grain.d)), flt)).one()
+    fraction = buckets / SAMPLE_BUCKETS
+    return sampled_summary(sample, fraction, (lo, hi)) | {
+        "method": "sampled", "sample_fraction": fraction, "sample_size": len(sample["D"]), "confidence": CONFIDENCE}
 
 
 def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain | None:
@@ -213,3 +256,21 @@ def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain
 
     opts = [undefer(Grain.mesh)] if with_mesh else []
     return session.get(Grain, grain_id, options=opts)
+
+
+def mesh_blob(session: Session, grain: Grain) -> bytes:
+    """A grain's stored mesh bytes, following a mesh reference (sandgen.catalog.storage) to its grain.
+
+    Raises
+    ------
+    LookupError when the referenced grain does not exist.
+    """
+    from sandgen.catalog.storage import referenced_grain
+
+    target = referenced_grain(grain.mesh)
+    if target is None:
+        return grain.mesh
+    source = get_grain(session, target, with_mesh=True)
+    if source is None or referenced_grain(source.mesh) is not None:
+        raise LookupError(f"grain {grain.id}: its mesh reference names no stored mesh ({target})")
+    return source.mesh

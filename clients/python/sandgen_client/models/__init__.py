@@ -31,7 +31,11 @@ from .shape_range import ShapeRange
 from .shape_stats import ShapeStats
 from .size_range import SizeRange
 from .size_stats import SizeStats
+from .stats_bounds import StatsBounds
+from .stats_bounds_shape import StatsBoundsShape
+from .stats_bounds_size import StatsBoundsSize
 from .stats_out import StatsOut
+from .stats_out_method import StatsOutMethod
 from .validation_error import ValidationError
 from .validation_error_context import ValidationErrorContext
 
@@ -67,7 +71,11 @@ __all__ = (
     "ShapeStats",
     "SizeRange",
     "SizeStats",
+    "StatsBounds",
+    "StatsBoundsShape",
+    "StatsBoundsSize",
     "StatsOut",
+    "StatsOutMethod",
     "ValidationError",
     "ValidationErrorContext",
 )

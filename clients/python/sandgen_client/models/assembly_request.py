@@ -32,7 +32,7 @@ class AssemblyRequest:
 
         Attributes:
             container (ContainerSpec | Unset): Closed-bottom cylinder, mm (the paper's defaults).
-            format_ (AssemblyRequestFormat | Unset):  Default: AssemblyRequestFormat.STL.
+            format_ (AssemblyRequestFormat | Unset): Mesh format of the bundle. Default: AssemblyRequestFormat.STL.
             seed (int | Unset):  Default: 0.
             shape (None | ShapeRange | Unset):
             size (None | SizeRange | Unset):

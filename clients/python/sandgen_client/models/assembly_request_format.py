@@ -1,6 +1,7 @@
 from enum import StrEnum
 
 class AssemblyRequestFormat(StrEnum):
+    OBJ = "obj"
     PLY = "ply"
     STL = "stl"
 

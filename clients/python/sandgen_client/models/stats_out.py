@@ -8,11 +8,14 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.stats_out_method import StatsOutMethod
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.shape_stats import ShapeStats
   from ..models.size_stats import SizeStats
+  from ..models.stats_bounds import StatsBounds
 
 
 
@@ -26,15 +29,29 @@ T = TypeVar("T", bound="StatsOut")
 class StatsOut:
     """ The paper's size and shape table for the filtered grains (size and shape null when count is 0).
 
+    `method` is `exact` up to 10,000 matching grains; above, `sampled`: the figures are estimated from
+    a uniform random sample (`sample_fraction` of the matching grains, `sample_size` of them) and
+    `bounds` gives each figure's interval at `confidence`; min and max are exact.
+
         Attributes:
             count (int):
             shape (None | ShapeStats):
             size (None | SizeStats):
+            bounds (None | StatsBounds | Unset):
+            confidence (float | None | Unset):
+            method (StatsOutMethod | Unset):  Default: StatsOutMethod.EXACT.
+            sample_fraction (float | None | Unset):
+            sample_size (int | None | Unset):
      """
 
     count: int
     shape: None | ShapeStats
     size: None | SizeStats
+    bounds: None | StatsBounds | Unset = UNSET
+    confidence: float | None | Unset = UNSET
+    method: StatsOutMethod | Unset = StatsOutMethod.EXACT
+    sample_fraction: float | None | Unset = UNSET
+    sample_size: int | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -44,6 +61,7 @@ class StatsOut:
     def to_dict(self) -> dict[str, Any]:
         from ..models.shape_stats import ShapeStats # noqa: PLC0415
         from ..models.size_stats import SizeStats # noqa: PLC0415
+        from ..models.stats_bounds import StatsBounds # noqa: PLC0415
         count = self.count
 
         shape: dict[str, Any] | None
@@ -58,6 +76,37 @@ class StatsOut:
         else:
             size = self.size
 
+        bounds: dict[str, Any] | None | Unset
+        if isinstance(self.bounds, Unset):
+            bounds = UNSET
+        elif isinstance(self.bounds, StatsBounds):
+            bounds = self.bounds.to_dict()
+        else:
+            bounds = self.bounds
+
+        confidence: float | None | Unset
+        if isinstance(self.confidence, Unset):
+            confidence = UNSET
+        else:
+            confidence = self.confidence
+
+        method: str | Unset = UNSET
+        if not isinstance(self.method, Unset):
+            method = self.method.value
+
+
+        sample_fraction: float | None | Unset
+        if isinstance(self.sample_fraction, Unset):
+            sample_fraction = UNSET
+        else:
+            sample_fraction = self.sample_fraction
+
+        sample_size: int | None | Unset
+        if isinstance(self.sample_size, Unset):
+            sample_size = UNSET
+        else:
+            sample_size = self.sample_size
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -66,6 +115,16 @@ class StatsOut:
             "shape": shape,
             "size": size,
         })
+        if bounds is not UNSET:
+            field_dict["bounds"] = bounds
+        if confidence is not UNSET:
+            field_dict["confidence"] = confidence
+        if method is not UNSET:
+            field_dict["method"] = method
+        if sample_fraction is not UNSET:
+            field_dict["sample_fraction"] = sample_fraction
+        if sample_size is not UNSET:
+            field_dict["sample_size"] = sample_size
 
         return field_dict
 
@@ -75,6 +134,7 @@ class StatsOut:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.shape_stats import ShapeStats # noqa: PLC0415
         from ..models.size_stats import SizeStats # noqa: PLC0415
+        from ..models.stats_bounds import StatsBounds # noqa: PLC0415
         d = dict(src_dict)
         count = d.pop("count")
 
@@ -114,10 +174,75 @@ class StatsOut:
         size = _parse_size(d.pop("size"))
 
 
+        def _parse_bounds(data: object) -> None | StatsBounds | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                bounds_type_0 = StatsBounds.from_dict(data)
+
+
+
+                return bounds_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | StatsBounds | Unset, data)
+
+        bounds = _parse_bounds(d.pop("bounds", UNSET))
+
+
+        def _parse_confidence(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        confidence = _parse_confidence(d.pop("confidence", UNSET))
+
+
+        _method = d.pop("method", UNSET)
+        method: StatsOutMethod | Unset
+        if isinstance(_method,  Unset):
+            method = UNSET
+        else:
+            method = StatsOutMethod(_method)
+
+
+
+
+        def _parse_sample_fraction(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        sample_fraction = _parse_sample_fraction(d.pop("sample_fraction", UNSET))
+
+
+        def _parse_sample_size(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        sample_size = _parse_sample_size(d.pop("sample_size", UNSET))
+
+
         stats_out = cls(
             count=count,
             shape=shape,
             size=size,
+            bounds=bounds,
+            confidence=confidence,
+            method=method,
+            sample_fraction=sample_fraction,
+            sample_size=sample_size,
         )
 
 

@@ -103,7 +103,7 @@ def sync_detailed(
 ) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
-     The grain's mesh in mm (binary STL, binary PLY or OBJ).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
 
     Args:
         grain_id (str):
@@ -139,7 +139,7 @@ def sync(
 ) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
-     The grain's mesh in mm (binary STL, binary PLY or OBJ).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
 
     Args:
         grain_id (str):
@@ -170,7 +170,7 @@ async def asyncio_detailed(
 ) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
-     The grain's mesh in mm (binary STL, binary PLY or OBJ).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
 
     Args:
         grain_id (str):
@@ -206,7 +206,7 @@ async def asyncio(
 ) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
-     The grain's mesh in mm (binary STL, binary PLY or OBJ).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
 
     Args:
         grain_id (str):

@@ -1,0 +1,83 @@
+"""GET /stats's two answers, exact and sampled, against numpy on the same rows of a bulk-loaded catalog."""
+
+import numpy as np
+import pytest
+
+from sandgen.catalog import queries
+from sandgen.catalog.bulk import Reference, copy_rows, synthetic_rows
+from sandgen.catalog.db import session_scope, upgrade
+from sandgen.catalog.queries import GrainFilter
+from sandgen.config import Settings
+from sandgen.geometry.stats import summary
+from sandgen.testing.catalog import scratch_postgres
+
+N_ROWS = 30_000
+
+
+@pytest.fixture(scope="module")
+def loaded():
+    """A PostgreSQL catalog of N_ROWS rows drawn from 256 measured stand-in grains; (settings, rows)."""
+    import psycopg
+
+    from sandgen.data.synth import synth_grains
+    from sandgen.geometry.metrics import batch_metrics
+
+    verts, faces = synth_grains(256, seed=5)
+    metrics = batch_metrics([(v, faces) for v in verts])
+    ref = Reference([f"{i:08x}-0000-4000-8000-000000000000" for i in range(256)],
+                    {k: np.array([m[k] for m in metrics]) for k in metrics[0]})
+    with scratch_postgres() as url:
+        upgrade(url)
+        with psycopg.connect(url.replace("postgresql+psycopg://", "postgresql://")) as conn:
+            assert copy_rows(conn, synthetic_rows(ref, N_ROWS, seed=11, model_version="m", chunk=7_000)) == N_ROWS
+            conn.commit()
+            rows = np.array(conn.execute("SELECT d, c, f, e FROM grains").fetchall())
+        yield Settings(database_url=url, celery_broker_url=None), rows
+
+
+def _inside(rows, flt):
+    keep = np.ones(len(rows), bool)
+    for i, axis in enumerate("dcfe"):
+        lo, hi = getattr(flt, f"{axis}_min"), getattr(flt, f"{axis}_max")
+        keep &= (rows[:, i] >= lo if lo is not None else True) & (rows[:, i] <= hi if hi is not None else True)
+    return rows[keep]
+
+
+def test_small_matches_are_exact(loaded):
+    settings, rows = loaded
+    d = np.sort(rows[:, 0])
+    flt = GrainFilter(d_min=float(d[1000]), d_max=float(d[4000]), c_min=0.2)
+    want = summary(*_inside(rows, flt).T)
+    with session_scope(settings) as s:
+        got = queries.filtered_stats(s, flt)
+    assert got["method"] == "exact" and got["count"] == want["count"] <= queries.EXACT_LIMIT
+    for part in ("size", "shape"):
+        for key, value in want[part].items():
+            assert got[part][key] == pytest.approx(value, rel=1e-12), key
+
+
+@pytest.mark.parametrize("target", [2_000, 6_000])
+def test_large_matches_are_sampled_and_numpy_lies_within_the_bounds(loaded, monkeypatch, target):
+    settings, rows = loaded
+    monkeypatch.setattr(queries, "SAMPLE_TARGET", target)
+    flt = GrainFilter(c_min=0.1, f_max=0.95)
+    matched = _inside(rows, flt)
+    want = summary(*matched.T)
+    with session_scope(settings) as s:
+        got = queries.filtered_stats(s, flt)
+    assert len(matched) > queries.EXACT_LIMIT and got["method"] == "sampled"
+    assert 0 < got["sample_fraction"] < 1 and got["sample_size"] >= 2
+    lo, hi = got["bounds"]["count"]
+    assert lo <= len(matched) <= hi
+    assert got["size"]["min"] == want["size"]["min"] and got["size"]["max"] == want["size"]["max"]
+    for part in ("size", "shape"):
+        assert set(got["bounds"][part]) == set(want[part])
+        for key, value in want[part].items():
+            lo, hi = got["bounds"][part][key]
+            assert lo <= value <= hi, (key, lo, value, hi)
+            assert lo <= got[part][key] <= hi, key
+    # The bounds are as tight as the sample allows: D10's interval spans at most the ranks
+    # 0.1 -+ z sqrt(0.09 / m) of the matched grains (plus rounding).
+    lo, hi = got["bounds"]["size"]["D10"]
+    spanned = np.mean((matched[:, 0] >= lo) & (matched[:, 0] <= hi))
+    assert spanned <= 2 * 3.8906 * np.sqrt(0.09 / got["sample_size"]) + 0.005
