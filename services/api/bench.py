@@ -166,11 +166,11 @@ def _plans(settings: Settings, box: dict) -> dict[str, list[str]]:
     from sandgen.catalog.models import Grain
 
     flt = queries.GrainFilter(**box)
-    page = queries.where(select(*(getattr(Grain, c) for c in queries.LISTING_COLUMNS)), flt)
+    middle = queries.encode_cursor((box["d_min"] + box["d_max"]) / 2, "")
     statements = {
-        "GET /grains first page": page.order_by(Grain.d, Grain.id).limit(101),
-        "GET /stats exact attempt": queries.where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)
-        .limit(queries.EXACT_LIMIT + 1),
+        "GET /grains first page": queries.page_statement(flt, 100),
+        "GET /grains page after a cursor": queries.page_statement(flt, 100, middle),
+        "GET /stats exact attempt": queries.exact_statement(flt, queries.EXACT_LIMIT),
         "GET /stats bucket-0 probe": queries.where(select(func.count()).select_from(Grain), flt)
         .where(Grain.sample_bucket == 0),
         "GET /stats sample (16 buckets)": queries.where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)

@@ -7,7 +7,7 @@ import json
 from dataclasses import dataclass, fields
 
 import numpy as np
-from sqlalchemy import Select, and_, func, or_, select
+from sqlalchemy import Float, Select, String, func, literal, select, tuple_
 from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import SAMPLE_BUCKETS, Grain
@@ -149,19 +149,23 @@ def list_grains(
     -------
     (rows with the LISTING_COLUMNS attributes, next cursor or None on the last page).
     """
+    rows = session.execute(page_statement(flt, limit, cursor, descending)).all()
+    more = len(rows) > limit
+    rows = rows[:limit]
+    return rows, (encode_cursor(rows[-1].d, rows[-1].id) if more else None)
+
+
+def page_statement(flt: GrainFilter, limit: int, cursor: str | None = None, descending: bool = False) -> Select:
+    """The select of one page of list_grains (limit + 1 rows, to tell whether more follow)."""
     cols = [getattr(Grain, name) for name in LISTING_COLUMNS]
     stmt = where(select(*cols), flt)
     if cursor is not None:
         d, gid = decode_cursor(cursor)
-        if descending:
-            stmt = stmt.where(or_(Grain.d < d, and_(Grain.d == d, Grain.id < gid)))
-        else:
-            stmt = stmt.where(or_(Grain.d > d, and_(Grain.d == d, Grain.id > gid)))
+        # A row comparison, so that PostgreSQL starts the (d, id) index scan at the cursor.
+        key, after = tuple_(Grain.d, Grain.id), tuple_(literal(d, Float), literal(gid, String))
+        stmt = stmt.where(key < after if descending else key > after)
     order = (Grain.d.desc(), Grain.id.desc()) if descending else (Grain.d.asc(), Grain.id.asc())
-    rows = session.execute(stmt.order_by(*order).limit(limit + 1)).all()
-    more = len(rows) > limit
-    rows = rows[:limit]
-    return rows, (encode_cursor(rows[-1].d, rows[-1].id) if more else None)
+    return stmt.order_by(*order).limit(limit + 1)
 
 
 def count_grains(session: Session, flt: GrainFilter) -> int:
@@ -216,6 +220,50 @@ def _exact(m: dict[str, np.ndarray]) -> dict:
     return summary(m["D"], m["C"], m["F"], m["E"]) | {"method": "exact"}
 
 
+def exact_statement(flt: GrainFilter, limit: int) -> Select:
+    """PostgreSQL select of count, D10 D30 D60 median, mean, std, min, max of D, then mean, median,
+    std of C, F and E, over at most limit + 1 matching grains."""
+    from sqlalchemy.dialects.postgresql import array
+
+    m = where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt).limit(limit + 1).subquery()
+    d_parts = func.percentile_cont(array([0.1, 0.3, 0.6, 0.5])).within_group(m.c.d)
+    cols = [func.count(), d_parts, func.avg(m.c.d), func.stddev_pop(m.c.d), func.min(m.c.d), func.max(m.c.d)]
+    for axis in "cfe":
+        col = m.c[axis]
+        cols += [func.avg(col), func.percentile_cont(0.5).within_group(col), func.stddev_pop(col)]
+    return select(*cols)
+
+
+def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict | None:
+    """PostgreSQL: the exact table computed by the database over at most `limit` matching grains
+    (percentile_cont is numpy's linear percentile; stddev_pop its population std); None when more
+    than `limit` grains match. No row leaves the database."""
+    from sandgen.geometry.stats import gradation
+
+    row = session.execute(exact_statement(flt, limit)).one()
+    n = int(row[0])
+    if n > limit:
+        return None
+    if n == 0:
+        return {"count": 0, "size": None, "shape": None, "method": "exact"}
+    d10, d30, d60, median = row[1]
+    size = gradation(d10, d30, d60) | {"mean": float(row[2]), "median": float(median), "std": float(row[3]),
+                                       "min": float(row[4]), "max": float(row[5])}
+    shape = {}
+    for k, axis in enumerate("CFE"):
+        mean, med, std = row[6 + 3 * k:9 + 3 * k]
+        shape |= {f"{axis}_mean": float(mean), f"{axis}_median": float(med), f"{axis}_std": float(std)}
+    return {"count": n, "size": size, "shape": shape, "method": "exact"}
+
+
+def _exact_within(session: Session, flt: GrainFilter, limit: int) -> dict | None:
+    """The exact table when at most `limit` grains match, else None."""
+    if session.connection().dialect.name == "postgresql":
+        return _exact_in_database(session, flt, limit)
+    m = measures(session, flt, limit=limit + 1)
+    return _exact(m) if len(m["D"]) <= limit else None
+
+
 def filtered_stats(session: Session, flt: GrainFilter) -> dict:
     """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary keys).
 
@@ -235,9 +283,9 @@ def filtered_stats(session: Session, flt: GrainFilter) -> dict:
     probe = int(session.execute(where(select(func.count()).select_from(Grain), flt)
                                 .where(Grain.sample_bucket == 0)).scalar_one())
     if probe * SAMPLE_BUCKETS <= 3 * EXACT_LIMIT:  # else far more than EXACT_LIMIT match: skip the attempt
-        m = measures(session, flt, limit=EXACT_LIMIT + 1)
-        if len(m["D"]) <= EXACT_LIMIT:
-            return _exact(m)
+        exact = _exact_within(session, flt, EXACT_LIMIT)
+        if exact is not None:
+            return exact
     buckets = SAMPLE_BUCKETS if probe == 0 else min(SAMPLE_BUCKETS, -(-SAMPLE_TARGET // probe))
     if buckets >= SAMPLE_BUCKETS:
         return _exact(measures(session, flt))

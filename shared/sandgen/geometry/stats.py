@@ -21,6 +21,12 @@ def _finite(values, name: str) -> np.ndarray:
     return a
 
 
+def gradation(d10: float, d30: float, d60: float) -> dict:
+    """D10, D30, D60 (mm) and the coefficients they give: Cu = D60 / D10, Cc = D30^2 / (D10 D60)."""
+    return {"D10": float(d10), "D30": float(d30), "D60": float(d60), "Cu": float(d60 / d10),
+            "Cc": float(d30 * d30 / (d10 * d60))}
+
+
 def size_stats(D, d_range: tuple[float, float] | None = None) -> dict:
     """Gradation statistics of grain sizes.
 
@@ -34,13 +40,7 @@ def size_stats(D, d_range: tuple[float, float] | None = None) -> dict:
     dict with D10 D30 D60 Cu Cc mean median std min max (mm, Cu and Cc dimensionless).
     """
     d = _finite(D, "D")
-    d10, d30, d60 = np.percentile(d, [10, 30, 60])
-    out = {
-        "D10": float(d10),
-        "D30": float(d30),
-        "D60": float(d60),
-        "Cu": float(d60 / d10),
-        "Cc": float(d30 * d30 / (d10 * d60)),
+    out = gradation(*np.percentile(d, [10, 30, 60])) | {
         "mean": float(d.mean()),
         "median": float(np.median(d)),
         "std": float(d.std()),
