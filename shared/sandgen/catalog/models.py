@@ -88,7 +88,7 @@ class JobBatch(Base):
 
 
 #: Sample buckets of the grains: a grain's bucket comes from its random id, so the grains of buckets
-#: 0..k-1 are a uniform random sample of k / SAMPLE_BUCKETS of any filtered set (sandgen.catalog.stats).
+#: 0..k-1 are a uniform random sample of k / SAMPLE_BUCKETS of any filtered set (queries.filtered_stats).
 SAMPLE_BUCKETS = 1024
 
 
