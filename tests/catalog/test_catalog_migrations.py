@@ -67,3 +67,29 @@ def test_ping_reports_a_schema_behind_the_code(tmp_path):
         ping(settings)
     upgrade(url)
     ping(settings)
+
+
+def _grains_before_0005(url: str) -> list[str]:
+    from sandgen.catalog.models import new_id
+
+    upgrade(url, "0002")
+    ids = [new_id() for _ in range(6)]
+    with engine_for(url).begin() as conn:
+        for i, grain_id in enumerate(ids):
+            conn.execute(text(
+                "INSERT INTO grains (id, model_version, batch_index, sample_index, seed, d, c, f, e, volume, area, "
+                "watertight, n_vertices, mesh, created_at) VALUES (:id, 'm', 0, :i, 0, 0.1, 0.5, 0.5, 0.5, 1, 1, "
+                "true, 600, :mesh, CURRENT_TIMESTAMP)"), {"id": grain_id, "i": i, "mesh": b"x"})
+    return ids
+
+
+def test_0005_gives_existing_grains_the_sample_bucket_of_their_id(tmp_path):
+    from sandgen.catalog.models import sample_bucket
+
+    with scratch_postgres() as pg_url:
+        for url in (pg_url, f"sqlite:///{tmp_path / 'b.sqlite'}"):
+            ids = _grains_before_0005(url)
+            upgrade(url)
+            with engine_for(url).connect() as conn:
+                got = dict(conn.execute(text("SELECT id, sample_bucket FROM grains")).all())
+            assert got == {g: sample_bucket(g) for g in ids}
