@@ -14,7 +14,7 @@ from typing import Iterator
 
 import numpy as np
 
-from sandgen.catalog.jobs import METRIC_COLUMNS, ROW_COLUMNS
+from sandgen.catalog.jobs import METRIC_COLUMNS, ROW_COLUMNS, metric_type
 from sandgen.catalog.models import sample_bucket, utcnow
 from sandgen.catalog.storage import mesh_reference
 
@@ -64,12 +64,10 @@ def synthetic_rows(ref: Reference, n: int, seed: int, model_version: str, chunk:
     rng = np.random.default_rng(seed)
     refs = [mesh_reference(g) for g in ref.grain_ids]
     now = utcnow()
-    kinds = [(col, key) for col, key in METRIC_COLUMNS.items()]
     for start in range(0, n, chunk):
         size = min(chunk, n - start)
         src, metrics = draw_metrics(ref, size, rng)
-        columns = [metrics[key].astype(bool if col == "watertight" else int if col == "n_vertices" else float).tolist()
-                   for col, key in kinds]
+        columns = [metrics[key].astype(metric_type(col)).tolist() for col, key in METRIC_COLUMNS.items()]
         ids = _ids(rng, size)
         rows = []
         for j in range(size):

@@ -113,14 +113,14 @@ def encode_meshes(grains: list[GrainRecord]) -> list[bytes]:
     return [encode_mesh(g.vertices, g.faces) for g in grains]
 
 
-def _metric_value(column: str, value):
-    kind = Grain.__table__.c[column].type.python_type
-    return kind(value)
+def metric_type(column: str) -> type:
+    """The Python type of a METRIC_COLUMNS column (float, int or bool)."""
+    return Grain.__table__.c[column].type.python_type
 
 
 def metric_values(metrics: dict) -> tuple:
     """A grain's METRIC_COLUMNS values, typed as their columns."""
-    return tuple(_metric_value(col, metrics[key]) for col, key in METRIC_COLUMNS.items())
+    return tuple(metric_type(col)(metrics[key]) for col, key in METRIC_COLUMNS.items())
 
 
 def grain_row(grain_id: str, model_version: str, job_id: str | None, batch_index: int, sample_index: int,
