@@ -179,14 +179,33 @@ class DescriptorStats(BaseModel):
     undefined: int = Field(description="Descriptor values left out as undefined (degenerate meshes).")
 
 
+class StatsBounds(BaseModel):
+    """Interval [lo, hi] of each figure that holds its exact value at the stated confidence."""
+
+    count: list[int]
+    size: dict[str, list[float]]
+    shape: dict[str, list[float]]
+
+
 class StatsOut(BaseModel):
     """The paper's size and shape table and the Sand Atlas descriptor table for the filtered grains
-    (size and shape null when count is 0; descriptors null when no matching grain has them measured)."""
+    (size and shape null when count is 0; descriptors null when no matching grain has them measured).
+
+    `method` is `exact` up to 10,000 matching grains; above, `sampled`: the figures are estimated from
+    a uniform random sample (`sample_fraction` of the matching grains, `sample_size` of them) and
+    `bounds` gives each size and shape figure's interval at `confidence`; min and max are exact; the
+    descriptor table is then the sample's.
+    """
 
     count: int
     size: SizeStats | None
     shape: ShapeStats | None
     descriptors: DescriptorStats | None = None
+    method: Literal["exact", "sampled"] = "exact"
+    sample_fraction: float | None = None
+    sample_size: int | None = None
+    confidence: float | None = None
+    bounds: StatsBounds | None = None
 
 
 class Health(BaseModel):

@@ -136,7 +136,7 @@ def grain_mesh(grain_id: GrainId, session: SessionDep,
     grain = queries.get_grain(session, grain_id, with_mesh=True) if is_row_id(grain_id) else None
     if grain is None:
         return JSONResponse({"detail": "no grain with this id"}, status_code=404)
-    vertices, faces = decode_mesh(grain.mesh)
+    vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
     fmt = MESH_FORMATS[format]
     return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}{fmt.suffix}"'})

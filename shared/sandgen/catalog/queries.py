@@ -7,10 +7,10 @@ import json
 from dataclasses import dataclass, fields
 
 import numpy as np
-from sqlalchemy import Select, and_, func, or_, select
+from sqlalchemy import Float, Select, String, func, literal, select, tuple_
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import Grain, is_row_id
+from sandgen.catalog.models import SAMPLE_BUCKETS, Grain, is_row_id
 from sandgen.geometry.stats import DESCRIPTOR_KEYS
 
 #: Columns of a grain listing (everything but the mesh), in CSV order.
@@ -21,6 +21,10 @@ LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index
 _AXES = {"d": ("d", 0.0, None), "c": ("c", 0.0, 1.0), "f": ("f", 0.0, 1.0), "e": ("e", 0.0, 1.0),
          "convexity": ("convexity", 0.0, 1.0)}
 MAX_PAGE = 1000
+#: GET /stats answers exactly when at most this many grains match; above, from a sample of them.
+EXACT_LIMIT = 10_000
+#: Grains a sampled answer reads (about; the sample is whole buckets).
+SAMPLE_TARGET = 10_000
 
 
 class FilterError(ValueError):
@@ -152,19 +156,23 @@ def list_grains(
     -------
     (rows with the LISTING_COLUMNS attributes, next cursor or None on the last page).
     """
+    rows = session.execute(page_statement(flt, limit, cursor, descending)).all()
+    more = len(rows) > limit
+    rows = rows[:limit]
+    return rows, (encode_cursor(rows[-1].d, rows[-1].id) if more else None)
+
+
+def page_statement(flt: GrainFilter, limit: int, cursor: str | None = None, descending: bool = False) -> Select:
+    """The select of one page of list_grains (limit + 1 rows, to tell whether more follow)."""
     cols = [getattr(Grain, name) for name in LISTING_COLUMNS]
     stmt = where(select(*cols), flt)
     if cursor is not None:
         d, gid = decode_cursor(cursor)
-        if descending:
-            stmt = stmt.where(or_(Grain.d < d, and_(Grain.d == d, Grain.id < gid)))
-        else:
-            stmt = stmt.where(or_(Grain.d > d, and_(Grain.d == d, Grain.id > gid)))
+        # A row comparison, so that PostgreSQL starts the (d, id) index scan at the cursor.
+        key, after = tuple_(Grain.d, Grain.id), tuple_(literal(d, Float), literal(gid, String))
+        stmt = stmt.where(key < after if descending else key > after)
     order = (Grain.d.desc(), Grain.id.desc()) if descending else (Grain.d.asc(), Grain.id.asc())
-    rows = session.execute(stmt.order_by(*order).limit(limit + 1)).all()
-    more = len(rows) > limit
-    rows = rows[:limit]
-    return rows, (encode_cursor(rows[-1].d, rows[-1].id) if more else None)
+    return stmt.order_by(*order).limit(limit + 1)
 
 
 def count_grains(session: Session, flt: GrainFilter) -> int:
@@ -179,7 +187,7 @@ def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
     mode; measured with `sandgen bench catalog`), and it stays in the session's transaction.
     """
     conn = session.connection()
-    compiled = stmt.compile(dialect=conn.dialect)
+    compiled = stmt.compile(dialect=conn.dialect, compile_kwargs={"render_postcompile": True})
     params = compiled.params
     if compiled.positional:
         params = tuple(params[name] for name in compiled.positiontup)
@@ -195,32 +203,125 @@ def _driver_rows(session: Session, stmt: Select) -> list[tuple]:
 _MEASURED = ("D", "C", "F", "E", *DESCRIPTOR_KEYS)
 
 
-def measures(session: Session, flt: GrainFilter) -> dict[str, np.ndarray]:
-    """D, C, F, E and the Sand Atlas descriptors of every grain matching the filter, as (N,) float64
-    arrays (D in mm; NaN where a descriptor is not measured)."""
+def measures(session: Session, flt: GrainFilter, buckets: int | None = None, limit: int | None = None
+             ) -> dict[str, np.ndarray]:
+    """D, C, F, E and the Sand Atlas descriptors of the grains matching the filter, as (N,) float64
+    arrays (D in mm; NaN where a descriptor is not measured).
+
+    Parameters
+    ----------
+    buckets : only grains of sample buckets 0..buckets-1 (a uniform sample of buckets / SAMPLE_BUCKETS);
+    limit : read at most this many grains (any of them).
+    """
     cols = [Grain.d, Grain.c, Grain.f, Grain.e, *(getattr(Grain, k) for k in DESCRIPTOR_KEYS)]
-    rows = _driver_rows(session, where(select(*cols), flt))
-    a = np.array(rows, dtype=np.float64).reshape(-1, len(cols))  # None -> NaN
+    stmt = where(select(*cols), flt)
+    if buckets is not None:
+        # One index descent per bucket on (sample_bucket, d): each reads only its bucket's D range.
+        stmt = stmt.where(Grain.sample_bucket.in_(list(range(buckets))))
+    if limit is not None:
+        stmt = stmt.limit(limit)
+    a = np.array(_driver_rows(session, stmt), dtype=np.float64).reshape(-1, len(cols))  # None -> NaN
     return {k: a[:, i] for i, k in enumerate(_MEASURED)}
 
 
+def descriptor_table(m: dict[str, np.ndarray]) -> dict | None:
+    """The descriptor table (geometry.stats.descriptor_stats) of the measured grains that have them."""
+    from sandgen.geometry.stats import descriptor_stats
+
+    measured = ~np.isnan(m["convexity"])
+    return descriptor_stats({k: m[k][measured] for k in DESCRIPTOR_KEYS}) if measured.any() else None
+
+
+def _exact(m: dict[str, np.ndarray]) -> dict:
+    from sandgen.geometry.stats import summary
+
+    if len(m["D"]) == 0:
+        return {"count": 0, "size": None, "shape": None, "descriptors": None, "method": "exact"}
+    return summary(m["D"], m["C"], m["F"], m["E"]) | {"descriptors": descriptor_table(m), "method": "exact"}
+
+
+def exact_statement(flt: GrainFilter, limit: int) -> Select:
+    """PostgreSQL select of count, D10 D30 D60 median, mean, std, min, max of D, then mean, median,
+    std of C, F and E, over at most limit + 1 matching grains."""
+    from sqlalchemy.dialects.postgresql import array
+
+    m = where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt).limit(limit + 1).subquery()
+    d_parts = func.percentile_cont(array([0.1, 0.3, 0.6, 0.5])).within_group(m.c.d)
+    cols = [func.count(), d_parts, func.avg(m.c.d), func.stddev_pop(m.c.d), func.min(m.c.d), func.max(m.c.d)]
+    for axis in "cfe":
+        col = m.c[axis]
+        cols += [func.avg(col), func.percentile_cont(0.5).within_group(col), func.stddev_pop(col)]
+    return select(*cols)
+
+
+def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict | None:
+    """PostgreSQL: the exact size and shape table computed by the database over at most `limit`
+    matching grains (percentile_cont is numpy's linear percentile; stddev_pop its population std);
+    None when more than `limit` grains match. Only the descriptor columns leave the database."""
+    from sandgen.geometry.stats import gradation
+
+    row = session.execute(exact_statement(flt, limit)).one()
+    n = int(row[0])
+    if n > limit:
+        return None
+    if n == 0:
+        return {"count": 0, "size": None, "shape": None, "descriptors": None, "method": "exact"}
+    d10, d30, d60, median = row[1]
+    size = gradation(d10, d30, d60) | {"mean": float(row[2]), "median": float(median), "std": float(row[3]),
+                                       "min": float(row[4]), "max": float(row[5])}
+    shape = {}
+    for k, axis in enumerate("CFE"):
+        mean, med, std = row[6 + 3 * k:9 + 3 * k]
+        shape |= {f"{axis}_mean": float(mean), f"{axis}_median": float(med), f"{axis}_std": float(std)}
+    # the descriptor table from the (at most `limit`) matching grains' descriptor columns
+    cols = [getattr(Grain, k) for k in DESCRIPTOR_KEYS]
+    d = np.array(_driver_rows(session, where(select(*cols), flt).limit(limit)), dtype=np.float64).reshape(-1, len(cols))
+    descriptors = descriptor_table({k: d[:, i] for i, k in enumerate(DESCRIPTOR_KEYS)})
+    return {"count": n, "size": size, "shape": shape, "descriptors": descriptors, "method": "exact"}
+
+
+def _exact_within(session: Session, flt: GrainFilter, limit: int) -> dict | None:
+    """The exact table when at most `limit` grains match, else None."""
+    if session.connection().dialect.name == "postgresql":
+        return _exact_in_database(session, flt, limit)
+    m = measures(session, flt, limit=limit + 1)
+    return _exact(m) if len(m["D"]) <= limit else None
+
+
 def filtered_stats(session: Session, flt: GrainFilter) -> dict:
-    """The paper's size and shape table and the descriptor table of the filtered grains
-    (sandgen.geometry.stats.summary; descriptors over the grains that have them).
+    """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary keys)
+    and the descriptor table of those that have them.
+
+    Up to EXACT_LIMIT matching grains it is exact. Above, it is estimated from the grains of the
+    first k sample buckets (k chosen from bucket 0's count so that about SAMPLE_TARGET grains are
+    read), with each size and shape figure's bounds at sandgen.catalog.sampling.CONFIDENCE; min and
+    max stay exact; the descriptor table is then the sample's (no bounds). Bucket 0's count comes
+    first: when it shows far more than EXACT_LIMIT grains (over 3 times), the exact attempt is skipped.
 
     Returns
     -------
-    {"count": N, "size": {...} or None, "shape": {...} or None, "descriptors": {...} or None}
-    (None when no grain matches; descriptors None when no matching grain has them).
+    {"count", "size" or None, "shape" or None, "descriptors" or None, "method": "exact" | "sampled"},
+    and when sampled "sample_fraction", "sample_size", "confidence", "bounds"
+    (sandgen.catalog.sampling.sampled_summary).
     """
-    from sandgen.geometry.stats import summary
+    from sandgen.catalog.sampling import CONFIDENCE, sampled_summary
 
-    m = measures(session, flt)
-    if len(m["D"]) == 0:
-        return {"count": 0, "size": None, "shape": None, "descriptors": None}
-    measured = ~np.isnan(m["convexity"])
-    out = summary(m["D"], m["C"], m["F"], m["E"], descriptors={k: m[k][measured] for k in DESCRIPTOR_KEYS} if measured.any() else None)
-    return {"descriptors": None, **out}
+    probe = int(session.execute(where(select(func.count()).select_from(Grain), flt)
+                                .where(Grain.sample_bucket == 0)).scalar_one())
+    if probe * SAMPLE_BUCKETS <= 3 * EXACT_LIMIT:  # else far more than EXACT_LIMIT match: skip the attempt
+        exact = _exact_within(session, flt, EXACT_LIMIT)
+        if exact is not None:
+            return exact
+    buckets = SAMPLE_BUCKETS if probe == 0 else min(SAMPLE_BUCKETS, -(-SAMPLE_TARGET // probe))
+    if buckets >= SAMPLE_BUCKETS:
+        return _exact(measures(session, flt))
+    sample = measures(session, flt, buckets=buckets)
+    if len(sample["D"]) < 2:
+        return _exact(measures(session, flt))
+    lo, hi = session.execute(where(select(func.min(Grain.d), func.max(Grain.d)), flt)).one()
+    fraction = buckets / SAMPLE_BUCKETS
+    return sampled_summary(sample, fraction, (lo, hi)) | {
+        "descriptors": descriptor_table(sample), "method": "sampled", "sample_fraction": fraction, "sample_size": len(sample["D"]), "confidence": CONFIDENCE}
 
 
 def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain | None:
@@ -229,3 +330,21 @@ def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain
 
     opts = [undefer(Grain.mesh)] if with_mesh else []
     return session.get(Grain, grain_id, options=opts)
+
+
+def mesh_blob(session: Session, grain: Grain) -> bytes:
+    """A grain's stored mesh bytes, following a mesh reference (sandgen.catalog.storage) to its grain.
+
+    Raises
+    ------
+    LookupError when the referenced grain does not exist.
+    """
+    from sandgen.catalog.storage import referenced_grain
+
+    target = referenced_grain(grain.mesh)
+    if target is None:
+        return grain.mesh
+    source = get_grain(session, target, with_mesh=True)
+    if source is None or referenced_grain(source.mesh) is not None:
+        raise LookupError(f"grain {grain.id}: its mesh reference names no stored mesh ({target})")
+    return source.mesh

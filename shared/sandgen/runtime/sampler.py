@@ -99,6 +99,9 @@ def _onnx_backend(model_dir: Path, card: dict, threads: int | None):
     if threads:
         opts.intra_op_num_threads = threads
         opts.inter_op_num_threads = 1
+    # Idle intra-op threads sleep instead of spinning: with one worker per core, spinning threads take
+    # CPU from the other workers (docs/experiments.md, "onnxruntime thread spinning").
+    opts.add_session_config_entry("session.intra_op.allow_spinning", "0")
 
     def session(name: str):
         try:
@@ -124,7 +127,7 @@ class Sampler:
     Parameters
     ----------
     model_dir : the model directory; backend : "onnx" (default runtime) or "torch" (reference);
-    threads : intra-op threads of the backend (None: its default).
+    threads : compute threads of the backend and of torch in this process (None: their defaults).
     """
 
     def __init__(self, model_dir: str | Path, backend: str = "onnx", threads: int | None = None):
