@@ -166,7 +166,7 @@ def _plans(settings: Settings, box: dict) -> dict[str, list[str]]:
     from sandgen.catalog.models import Grain
 
     flt = queries.GrainFilter(**box)
-    middle = queries.encode_cursor((box["d_min"] + box["d_max"]) / 2, "")
+    middle = queries.encode_cursor((box["d_min"] + box["d_max"]) / 2, "00000000-0000-4000-8000-000000000000")
     statements = {
         "GET /grains first page": queries.page_statement(flt, 100),
         "GET /grains page after a cursor": queries.page_statement(flt, 100, middle),

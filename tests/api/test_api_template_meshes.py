@@ -51,7 +51,8 @@ def test_a_mesh_reference_serves_the_referenced_grains_mesh(client):
     source = client.get("/grains", params={"limit": 1}).json()["items"][0]
     settings = client.app.state.settings
     with session_scope(settings) as s:
-        metrics = (source["D_mm"], source["C"], source["F"], source["E"], source["volume"], source["area"], True, 600)
+        metrics = jobs.metric_values({"D": source["D_mm"], **{k: source[k] for k in ("C", "F", "E", "volume", "area")},
+                                      "watertight": True, "n_vertices": 600})
         jobs.insert_rows(s, [jobs.grain_row(new_id(), "bench", None, 0, 0, 0, metrics,
                                             mesh_reference(source["id"]), utcnow())])
     ref = next(g for g in client.get("/grains", params={"model": "bench"}).json()["items"])

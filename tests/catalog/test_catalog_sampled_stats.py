@@ -76,8 +76,10 @@ def test_large_matches_are_sampled_and_numpy_lies_within_the_bounds(loaded, monk
             lo, hi = got["bounds"][part][key]
             assert lo <= value <= hi, (key, lo, value, hi)
             assert lo <= got[part][key] <= hi, key
-    # The bounds are as tight as the sample allows: D10's interval spans at most the ranks
-    # 0.1 -+ z sqrt(0.09 / m) of the matched grains (plus rounding).
+    # The bounds are as tight as the sample allows: D10's interval spans the ranks 0.1 -+ z sigma,
+    # sigma = sqrt(0.09 / m), of the matched grains; each end's own rank is a sample quantile's,
+    # off by about sigma, so the span exceeds 2 z sigma by at most 3 sqrt(2) sigma (three sd).
     lo, hi = got["bounds"]["size"]["D10"]
     spanned = np.mean((matched[:, 0] >= lo) & (matched[:, 0] <= hi))
-    assert spanned <= 2 * 3.8906 * np.sqrt(0.09 / got["sample_size"]) + 0.005
+    sigma = np.sqrt(0.09 / got["sample_size"])
+    assert spanned <= (2 * 3.8906 + 3 * np.sqrt(2)) * sigma
