@@ -8,6 +8,8 @@ from __future__ import annotations
 import json
 import statistics
 
+import httpx
+
 from web_helpers import BIG_CATALOG, SHOTS, wait_js
 
 LOADS = 3
@@ -37,7 +39,10 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
     SHOTS.mkdir(parents=True, exist_ok=True)
     (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result))
-    assert "of 50,000" in p.inner_text("#grid-count")
+    # 50,000 matching grains: /stats answers from a sample, and the page says "about" its count
+    stats = httpx.get(big_site.url + "/stats", timeout=30).json()
+    assert stats["method"] == "sampled" and stats["bounds"]["count"][0] <= BIG_CATALOG <= stats["bounds"]["count"][1]
+    assert f"of about {stats['count']:,}" in p.inner_text("#grid-count")
     assert all(load["cards"] == 48 for load in loads)
     # the pager walks the cursor of GET /grains: the next 48 in D order, then back
     first_page = p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])")

@@ -76,21 +76,23 @@ def fill_catalog(catalog: Path, grains: list[tuple], count: int) -> None:
     from datetime import datetime, timezone
 
     from sandgen.catalog.db import engine_for, upgrade
+    from sandgen.catalog.models import sample_bucket
 
     url = f"sqlite:///{catalog}"
     upgrade(url)
     engine_for(url).dispose()
     now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S.%f")
-    rows = sorted((str(uuid.uuid4()), "synthetic", None, 0, i, i, m["D"], m["C"], m["F"], m["E"], m["volume"],
-                   m["area"], int(bool(m["watertight"])), int(m["n_vertices"]), blob, now)
+    ids = [str(uuid.uuid4()) for _ in range(count)]
+    rows = sorted((ids[i], "synthetic", None, 0, i, i, m["D"], m["C"], m["F"], m["E"], m["volume"],
+                   m["area"], int(bool(m["watertight"])), int(m["n_vertices"]), blob, now, sample_bucket(ids[i]))
                   for i, (blob, m) in ((i, grains[i % len(grains)]) for i in range(count)))
     con = sqlite3.connect(catalog)
     try:
         con.execute("PRAGMA journal_mode=OFF")
         con.execute("PRAGMA synchronous=OFF")
         con.executemany("INSERT INTO grains (id, model_version, job_id, batch_index, sample_index, seed, d, c, f, e,"
-                        " volume, area, watertight, n_vertices, mesh, created_at)"
-                        " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+                        " volume, area, watertight, n_vertices, mesh, created_at, sample_bucket)"
+                        " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
         con.commit()
         con.execute("PRAGMA journal_mode=WAL")
     finally:

@@ -13,7 +13,7 @@ const CFE_FIELDS = ["c_min", "c_max", "f_min", "f_max", "e_min", "e_max"];
 const $ = (id) => document.getElementById(id);
 const fmt = (v, digits = 3) => (v === null || v === undefined ? "-" : Number(v).toFixed(digits));
 
-const state = { filter: {}, cursors: [null], page: 0, count: null, shown: 0, gridGen: 0, chartGen: 0 };
+const state = { filter: {}, cursors: [null], page: 0, count: null, countText: "", shown: 0, gridGen: 0, chartGen: 0 };
 let ternary = null;
 let firstGrid = false;
 
@@ -64,7 +64,7 @@ function showError(element, error) {
 
 function updateCountLine(shown) {
   const from = state.page * PAGE_SIZE + 1;
-  const total = state.count === null ? "" : ` of ${state.count.toLocaleString("en")}`;
+  const total = state.count === null ? "" : ` of ${state.countText}`;
   $("grid-count").textContent = shown ? `grains ${from}-${from + shown - 1}${total}` : "no grains";
 }
 
@@ -137,15 +137,17 @@ async function loadCharts() {
     const stats = await getJson("/stats", state.filter);
     if (generation !== state.chartGen) return;
     state.count = stats.count;
+    // above 10,000 matching grains /stats estimates from a sample: the count is then about so many
+    state.countText = (stats.method === "sampled" ? "about " : "") + stats.count.toLocaleString("en");
     updateCountLine(state.shown || 0);
     const reference = paper.database;
     drawGradation($("gradation"), [
-      { label: `filtered set (${stats.count.toLocaleString("en")})`, className: "filtered", points: gradationPoints(stats.size) },
+      { label: `filtered set (${state.countText})`, className: "filtered", points: gradationPoints(stats.size) },
       { label: `paper's database (${reference.grains.toLocaleString("en")})`, className: "reference", points: gradationPoints(reference.size) },
     ]);
     const s = stats.size, sh = stats.shape;
     $("stats").textContent = stats.count
-      ? `${stats.count.toLocaleString("en")} grains · D10 ${fmt(s.D10, 4)} · D30 ${fmt(s.D30, 4)} · D60 ${fmt(s.D60, 4)} mm · `
+      ? `${state.countText} grains · D10 ${fmt(s.D10, 4)} · D30 ${fmt(s.D30, 4)} · D60 ${fmt(s.D60, 4)} mm · `
         + `Cu ${fmt(s.Cu, 2)} · Cc ${fmt(s.Cc, 2)} · mean C/F/E ${fmt(sh.C_mean)} / ${fmt(sh.F_mean)} / ${fmt(sh.E_mean)}`
       : "No grain matches the filter.";
     const points = await samplePoints(stats);

@@ -135,7 +135,9 @@ class Grain(Base):
     convexity: Mapped[float | None] = mapped_column(Float, nullable=True)
     mesh: Mapped[bytes] = mapped_column(LargeBinary, deferred=True)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
-    sample_bucket: Mapped[int] = mapped_column(SmallInteger, server_default="0")
+    # from the id on every insert path (the ORM computes it when a row does not give it)
+    sample_bucket: Mapped[int] = mapped_column(
+        SmallInteger, default=lambda ctx: sample_bucket(ctx.get_current_parameters()["id"]), server_default="0")
 
     __table_args__ = (
         UniqueConstraint("job_id", "batch_index", "sample_index", name="uq_grains_job_batch_sample"),
