@@ -23,6 +23,8 @@ log = logging.getLogger("sandgen.security")
 WINDOW_S = 60.0
 KEY_PREFIX = "sandgen:rl:"
 
+# A sliding window over a sorted set of request times. ARGV: limit, window (ms), a member for this
+# request, and "1" to count it or "0" only to look whether the window is full.
 _SCRIPT = """
 local key = KEYS[1]
 local limit = tonumber(ARGV[1])
@@ -32,24 +34,11 @@ local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
 redis.call('ZREMRANGEBYSCORE', key, '-inf', now - window_ms)
 local count = redis.call('ZCARD', key)
 if count < limit then
-  redis.call('ZADD', key, now, ARGV[3])
-  redis.call('PEXPIRE', key, window_ms)
-  return {1, limit - count - 1, 0}
-end
-local oldest = redis.call('ZRANGE', key, 0, 0, 'WITHSCORES')
-return {0, 0, tonumber(oldest[2]) + window_ms - now}
-"""
-
-
-_PEEK = """
-local key = KEYS[1]
-local limit = tonumber(ARGV[1])
-local window_ms = tonumber(ARGV[2])
-local t = redis.call('TIME')
-local now = tonumber(t[1]) * 1000 + math.floor(tonumber(t[2]) / 1000)
-redis.call('ZREMRANGEBYSCORE', key, '-inf', now - window_ms)
-local count = redis.call('ZCARD', key)
-if count < limit then
+  if ARGV[4] == '1' then
+    redis.call('ZADD', key, now, ARGV[3])
+    redis.call('PEXPIRE', key, window_ms)
+    return {1, limit - count - 1, 0}
+  end
   return {1, limit - count, 0}
 end
 local oldest = redis.call('ZRANGE', key, 0, 0, 'WITHSCORES')
@@ -95,8 +84,7 @@ def check_rate(url: str, key_id: str, limit: int, window_s: float = WINDOW_S, co
     client = redis_client(url)
     try:
         args = (1, KEY_PREFIX + key_id, int(limit), int(window_s * 1000))
-        allowed, remaining, retry_ms = (client.eval(_SCRIPT, *args, uuid.uuid4().hex) if count
-                                        else client.eval(_PEEK, *args))
+        allowed, remaining, retry_ms = client.eval(_SCRIPT, *args, uuid.uuid4().hex, "1" if count else "0")
     except (redis.ConnectionError, redis.TimeoutError):
         return RateDecision(allowed=True, remaining=limit, retry_after_s=0, limit=limit, degraded=True)
     retry = max(1, math.ceil(int(retry_ms) / 1000)) if not allowed else 0
