@@ -7,6 +7,8 @@ batch of 128, meshes encoded as stored); the queries go through a real `sandgen 
 from __future__ import annotations
 
 import time
+from contextlib import contextmanager
+from typing import Iterator
 
 import numpy as np
 
@@ -38,6 +40,24 @@ def _percentiles(ms: list[float]) -> dict:
             "mean_ms": float(a.mean()), "requests": int(a.size)}
 
 
+@contextmanager
+def _scratch(prefix: str) -> Iterator[str]:
+    """A scratch PostgreSQL database on 127.0.0.1 for one bench run (dropped afterwards)."""
+    from sandgen.testing.catalog import postgres_available, scratch_postgres
+
+    if not postgres_available():
+        raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")
+    with scratch_postgres(prefix) as url:
+        yield url
+
+
+def _bench_settings(database_url: str) -> Settings:
+    """Settings of a bench on this PostgreSQL catalog, with no worker."""
+    if not database_url.split("+")[0].startswith("postgres"):
+        raise RuntimeError("the catalog bench runs on PostgreSQL; pass a postgresql:// URL")
+    return Settings(database_url=database_url, celery_broker_url=None, sandgen_embedded_worker=False)
+
+
 def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, seed: int = 0) -> dict:
     """Fill a catalog with n_grains stand-in grains and time filtered GET /grains and GET /stats.
 
@@ -58,18 +78,13 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
     from sandgen.catalog import jobs
     from sandgen.catalog.db import engine_for, session_scope, upgrade
     from sandgen.catalog.models import Grain
-    from sandgen.testing.catalog import postgres_available, scratch_postgres
     from services.api.server import ApiServer
 
     database_url = database_url or Settings().database_url
     if database_url is None:
-        if not postgres_available():
-            raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")
-        with scratch_postgres("sandgen_bench") as url:
+        with _scratch("sandgen_bench") as url:
             return run_catalog_bench(n_grains, n_requests, url, seed)
-    if not database_url.split("+")[0].startswith("postgres"):
-        raise RuntimeError("the catalog bench runs on PostgreSQL; pass a postgresql:// URL")
-    settings = Settings(database_url=database_url, celery_broker_url=None, sandgen_embedded_worker=False)
+    settings = _bench_settings(database_url)
     rng = np.random.default_rng(seed)
     try:
         upgrade(settings.catalog_url)
@@ -239,18 +254,13 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
 
     from sandgen.catalog.db import engine_for, session_scope, upgrade
     from sandgen.catalog.models import Grain
-    from sandgen.testing.catalog import postgres_available, scratch_postgres
     from services.api.server import ApiServer
 
     database_url = database_url or Settings().database_url
     if database_url is None:
-        if not postgres_available():
-            raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")
-        with scratch_postgres("sandgen_rows") as url:
+        with _scratch("sandgen_rows") as url:
             return run_rows_bench(n_rows, n_requests, url, seed, n_reference, deep_walks)
-    if not database_url.split("+")[0].startswith("postgres"):
-        raise RuntimeError("the catalog bench runs on PostgreSQL; pass a postgresql:// URL")
-    settings = Settings(database_url=database_url, celery_broker_url=None, sandgen_embedded_worker=False)
+    settings = _bench_settings(database_url)
     rng = np.random.default_rng(seed)
     try:
         upgrade(settings.catalog_url)
