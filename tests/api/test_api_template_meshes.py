@@ -58,3 +58,15 @@ def test_a_mesh_reference_serves_the_referenced_grains_mesh(client):
     ref = next(g for g in client.get("/grains", params={"model": "bench"}).json()["items"])
     assert client.get(ref["mesh_url"], params={"format": "ply"}).content == \
         client.get(source["mesh_url"], params={"format": "ply"}).content
+
+
+def test_a_mesh_reference_to_a_missing_grain_is_a_clear_410(client):
+    settings = client.app.state.settings
+    with session_scope(settings) as s:
+        metrics = jobs.metric_values({"D": 0.2, "C": 0.5, "F": 0.3, "E": 0.2, "volume": 0.001, "area": 0.1,
+                                      "watertight": True, "n_vertices": 600})
+        jobs.insert_rows(s, [jobs.grain_row(new_id(), "dangling", None, 0, 0, 0, metrics,
+                                            mesh_reference(new_id()), utcnow())])
+    ref = client.get("/grains", params={"model": "dangling"}).json()["items"][0]
+    r = client.get(ref["mesh_url"])
+    assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]

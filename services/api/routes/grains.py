@@ -127,7 +127,8 @@ def get_grain(grain_id: GrainId, request: Request, session: SessionDep):
             responses={200: {"content": {f.media_type: {"schema": {"type": "string", "format": "binary"}}
                                          for f in MESH_FORMATS.values()},
                              "description": "The mesh file, mm."},
-                       404: {"description": "No such grain"}})
+                       404: {"description": "No such grain"},
+                       410: {"description": "The grain's mesh is no longer stored"}})
 def grain_mesh(grain_id: GrainId, session: SessionDep,
                format: Annotated[MeshFormatName, Query(description="Mesh file format.")] = DEFAULT_FORMAT):
     """The grain's mesh in mm, in one of the mesh formats (binary STL by default)."""
@@ -136,7 +137,10 @@ def grain_mesh(grain_id: GrainId, session: SessionDep,
     grain = queries.get_grain(session, grain_id, with_mesh=True) if is_row_id(grain_id) else None
     if grain is None:
         return JSONResponse({"detail": "no grain with this id"}, status_code=404)
-    vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
+    try:
+        vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
+    except LookupError as exc:  # a mesh reference whose grain is gone: the catalog lost that mesh
+        return JSONResponse({"detail": str(exc)}, status_code=410)
     fmt = MESH_FORMATS[format]
     return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}{fmt.suffix}"'})

@@ -65,6 +65,10 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         response_404 = cast(Any, None)
         return response_404
 
+    if response.status_code == 410:
+        response_410 = cast(Any, None)
+        return response_410
+
     if response.status_code == 422:
         response_422 = HTTPValidationError.from_dict(response.json())
 
