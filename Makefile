@@ -39,7 +39,7 @@ figures: install
 	$(BIN)/sandgen compare $(FIGURES)/synth --real ottawa --json > $(FIGURES)/synth_vs_ottawa.json
 	$(BIN)/sandgen synth --n 1542 --seed 0 --calibration paper --out $(FIGURES)/f50-paper --json > /dev/null
 	for s in 0 0.015 0.032; do $(BIN)/python scripts/experiments/decoded_ideal_generator.py \
-	  --reference $(FIGURES)/f50-paper --noise $$s --draws 1000 --json; done > $(FIGURES)/decoded_ideal_generator.jsonl
+	  --reference $(FIGURES)/f50-paper --noise $$s --draws 1000 --json > $(FIGURES)/decoded_ideal_generator_$$s.json; done
 	$(BIN)/python scripts/experiments/min_sphere_speed.py --n 300 --rounds 3 --json > $(FIGURES)/min_sphere_speed.json
 
 openapi: install
