@@ -7,12 +7,11 @@ batch of 128, meshes encoded as stored); the queries go through a real `sandgen 
 from __future__ import annotations
 
 import time
-from contextlib import contextmanager
-from typing import Iterator
 
 import numpy as np
 
 from sandgen.config import Settings
+from sandgen.testing.catalog import scratch_postgres
 
 
 def _stand_in_records(n: int, seed: int) -> list:
@@ -38,17 +37,6 @@ def _percentiles(ms: list[float]) -> dict:
     a = np.asarray(ms)
     return {"p50_ms": float(np.percentile(a, 50)), "p95_ms": float(np.percentile(a, 95)),
             "mean_ms": float(a.mean()), "requests": int(a.size)}
-
-
-@contextmanager
-def _scratch(prefix: str) -> Iterator[str]:
-    """A scratch PostgreSQL database on 127.0.0.1 for one bench run (dropped afterwards)."""
-    from sandgen.testing.catalog import postgres_available, scratch_postgres
-
-    if not postgres_available():
-        raise RuntimeError("no PostgreSQL on 127.0.0.1:5432; pass --database-url")
-    with scratch_postgres(prefix) as url:
-        yield url
 
 
 def _bench_settings(database_url: str) -> Settings:
@@ -82,7 +70,7 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
 
     database_url = database_url or Settings().database_url
     if database_url is None:
-        with _scratch("sandgen_bench") as url:
+        with scratch_postgres("sandgen_bench") as url:
             return run_catalog_bench(n_grains, n_requests, url, seed)
     settings = _bench_settings(database_url)
     rng = np.random.default_rng(seed)
@@ -258,7 +246,7 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
 
     database_url = database_url or Settings().database_url
     if database_url is None:
-        with _scratch("sandgen_rows") as url:
+        with scratch_postgres("sandgen_rows") as url:
             return run_rows_bench(n_rows, n_requests, url, seed, n_reference, deep_walks)
     settings = _bench_settings(database_url)
     rng = np.random.default_rng(seed)

@@ -15,33 +15,16 @@ from datetime import timezone
 from pathlib import Path
 
 from sandgen.config import Settings
+from sandgen.testing.servers import descendants
 
 STAGES = ("sample", "decode", "mesh", "measure", "encode", "insert")
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
 
-def _children(pid: int) -> list[int]:
-    """Pids of the live descendants of pid (from /proc)."""
-    parents: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-            parents.setdefault(ppid, []).append(int(entry.name))
-    out, todo = [], [pid]
-    while todo:
-        kids = parents.get(todo.pop(), [])
-        out += kids
-        todo += kids
-    return out
-
-
 def _cpu_s(pid: int) -> float:
     """User + system CPU seconds of pid and its live descendants."""
     total = 0.0
-    for p in [pid, *_children(pid)]:
+    for p in [pid, *descendants(pid)]:
         try:
             fields = Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()
         except OSError:
@@ -146,12 +129,10 @@ def run_pipeline_bench(n: int, workers: int, threads: int | None = None, seed: i
     import httpx
 
     from sandgen.catalog.db import upgrade
-    from sandgen.testing.catalog import postgres_available, scratch_postgres
+    from sandgen.testing.catalog import scratch_postgres
     from sandgen.testing.servers import RedisServer
     from services.api.server import ApiServer, CeleryWorker
 
-    if not postgres_available():
-        raise RuntimeError("no PostgreSQL on 127.0.0.1:5432")
     cores = os.cpu_count() or 1
     threads = threads or max(1, cores // workers)
     with tempfile.TemporaryDirectory(prefix="sandgen-pipeline-") as tmp, scratch_postgres("sandgen_pipeline") as url:

@@ -13,9 +13,10 @@ import httpx
 import pytest
 
 from conftest import wait_for
-from sandgen.testing.catalog import ellipsoid_grains, seed_catalog
 from sandgen.config import Settings
+from sandgen.testing.catalog import ellipsoid_grains, seed_catalog
 from sandgen.testing.reliability import record_fault
+from sandgen.testing.servers import descendants
 
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(420)]
 SEEDED = 300
@@ -23,27 +24,9 @@ SAFE_MEMBER = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.
 REQUEST = {"container": {"diameter_mm": 0.8, "height_mm": 0.8}, "seed": 5, "format": "stl"}
 
 
-def _descendants(pid: int) -> list[int]:
-    """Pids of every process below pid (from /proc)."""
-    children: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
-            except (OSError, IndexError, ValueError):
-                continue
-            children.setdefault(ppid, []).append(int(entry.name))
-    out, todo = [], [pid]
-    while todo:
-        for child in children.get(todo.pop(), []):
-            out.append(child)
-            todo.append(child)
-    return out
-
-
 def _blender_children(worker_pid: int) -> list[int]:
     found = []
-    for pid in _descendants(worker_pid):
+    for pid in descendants(worker_pid):
         try:
             cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")
         except OSError:

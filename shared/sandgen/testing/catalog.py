@@ -32,12 +32,15 @@ def postgres_available(admin_url: str = POSTGRES_ADMIN_URL) -> bool:
 def scratch_postgres(prefix: str = "sandgen_test", admin_url: str = POSTGRES_ADMIN_URL) -> Iterator[str]:
     """A fresh, empty PostgreSQL database for the duration of the block; yields its SQLAlchemy URL.
 
-    The database is dropped afterwards (connections still open are terminated).
+    The database is dropped afterwards (connections still open are terminated). RuntimeError when
+    no PostgreSQL answers at `admin_url`.
     """
     import psycopg
 
     from sandgen.catalog.db import engine_for
 
+    if not postgres_available(admin_url):
+        raise RuntimeError(f"no PostgreSQL at {admin_url.rsplit('@', 1)[-1]} to make a scratch database in")
     name = f"{prefix}_{uuid.uuid4().hex[:10]}"
     with psycopg.connect(admin_url, autocommit=True) as conn:
         conn.execute(f'CREATE DATABASE "{name}"')

@@ -1,4 +1,5 @@
-"""Test helpers of the reliability area: a private redis-server and a cuttable TCP proxy, on loopback.
+"""Test and bench helpers of processes: a private redis-server and a cuttable TCP proxy on loopback,
+and the descendants of a process.
 
 Tests use their own redis-server (never the shared one on 6379, whose databases other test areas use)
 and put a proxy in front of PostgreSQL to make it unreachable without stopping it.
@@ -129,3 +130,21 @@ class TcpProxy:
 
     def close(self) -> None:
         self.cut()
+
+
+def descendants(pid: int) -> list[int]:
+    """Pids of the live descendants of pid (from /proc)."""
+    parents: dict[int, list[int]] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                ppid = int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            parents.setdefault(ppid, []).append(int(entry.name))
+    out, todo = [], [pid]
+    while todo:
+        kids = parents.get(todo.pop(), [])
+        out += kids
+        todo += kids
+    return out
