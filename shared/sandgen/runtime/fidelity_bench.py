@@ -33,16 +33,16 @@ def _measure(points_mm: np.ndarray, card: dict, progress: bool = False) -> list[
     return rows
 
 
-def decoder_block(sampler, reference_dir: Path, progress: bool = False) -> dict:
-    """decoder_checks of the sampler's autoencoder on the reference's validation grains."""
-    from sandgen.data.folder import load_points, read_manifest
+def decoder_block(sampler, reference, progress: bool = False) -> dict:
+    """decoder_checks of the sampler's autoencoder on the validation grains of `reference` (a
+    GrainFolder of its training grains, as read_grain_folder gives it)."""
     from sandgen.model.encoding import encode_grains
 
-    _, rows = read_manifest(reference_dir)
+    rows = reference.manifest
     held, split = fidelity.validation_grains(sampler.card, len(rows))
     if not held:
-        raise ValueError(f"the model in {sampler.model_dir} has no validation grains in {reference_dir}")
-    points = load_points(reference_dir)[held]
+        raise ValueError(f"the model in {sampler.model_dir} has no validation grains among these {len(rows)}")
+    points = np.stack([reference.meshes[i][0] for i in held]).astype(np.float32)
     reconstructed = _measure(sampler.decode_mm(encode_grains(sampler.model_dir, points)), sampler.card, progress)
     return {**fidelity.decoder_checks([rows[i] for i in held], reconstructed), "split": split}
 
@@ -74,7 +74,7 @@ def bench_fidelity(model_dir: Path | None, reference_dir: Path, seeds: list[int]
         grains = make_grains(sampler, n, seed, progress=progress)
         per_seed.append({"seed": seed, "checks": fidelity.sample_checks([g.metrics for g in grains], ref.manifest,
                                                                         chance)})
-    decoder = decoder_block(sampler, reference_dir, progress)
+    decoder = decoder_block(sampler, ref, progress)
     return {"model_version": sampler.model_version, "model_dir": str(sampler.model_dir),
             "reference_dir": str(reference_dir), "n": n, "backend": backend,
             "sampler": sampler.default_sampler, "steps": sampler.default_steps,
