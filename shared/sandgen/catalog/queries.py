@@ -257,7 +257,8 @@ def exact_statement(flt: GrainFilter, limit: int) -> Select:
 def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict | None:
     """PostgreSQL: the exact size and shape table computed by the database over at most `limit`
     matching grains (percentile_cont is numpy's linear percentile; stddev_pop its population std);
-    None when more than `limit` grains match. Only the descriptor columns leave the database."""
+    None when more than `limit` grains match. The descriptor table is computed here from the matching
+    rows (at most `limit` of them)."""
     from sandgen.geometry.stats import gradation
 
     row = session.execute(exact_statement(flt, limit)).one()
@@ -273,10 +274,7 @@ def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict |
     for k, axis in enumerate("CFE"):
         mean, med, std = row[6 + 3 * k:9 + 3 * k]
         shape |= {f"{axis}_mean": float(mean), f"{axis}_median": float(med), f"{axis}_std": float(std)}
-    # the descriptor table from the (at most `limit`) matching grains' descriptor columns
-    cols = [getattr(Grain, k) for k in DESCRIPTOR_KEYS]
-    d = np.array(_driver_rows(session, where(select(*cols), flt).limit(limit)), dtype=np.float64).reshape(-1, len(cols))
-    descriptors = descriptor_table({k: d[:, i] for i, k in enumerate(DESCRIPTOR_KEYS)})
+    descriptors = descriptor_table(measures(session, flt, limit=limit))  # at most `limit` rows read
     return {"count": n, "size": size, "shape": shape, "descriptors": descriptors, "method": "exact"}
 
 
