@@ -81,8 +81,9 @@ def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, loss: st
 
 
 @torch.no_grad()
-def reconstruction_sizes(model: PointAutoencoder, points_mm: np.ndarray, features: np.ndarray, scale_mm: float) -> dict:
-    """How the reconstructions of the (unrotated) grains compare in size D with the grains.
+def reconstruction_sizes(model, points_mm: np.ndarray, features: np.ndarray | None, scale_mm: float) -> dict:
+    """How the reconstructions of the (unrotated) grains compare in size D with the grains (features:
+    the point kind's node2vec features; None for the linear kind, which reads the points alone).
 
     Returns
     -------
@@ -93,7 +94,8 @@ def reconstruction_sizes(model: PointAutoencoder, points_mm: np.ndarray, feature
     from sandgen.geometry.stats import size_stats
 
     model.eval()
-    x = torch.from_numpy(preprocess.model_inputs(preprocess.normalise(points_mm, scale_mm), features))
+    x = preprocess.normalise(points_mm, scale_mm)
+    x = torch.from_numpy(x if features is None else preprocess.model_inputs(x, features))
     rec = np.concatenate([model(x[i : i + 256]).numpy() for i in range(0, len(x), 256)]) * scale_mm
     d_rec = np.array([min_sphere_diameter(p) for p in rec])
     d_in = np.array([min_sphere_diameter(p) for p in points_mm])
@@ -131,6 +133,8 @@ def train_autoencoder(
     """
     set_threads(threads)
     cfg = get_preset(preset)["autoencoder"]
+    if cfg.get("kind", "point") == "linear":
+        return _train_linear(data_dir, Path(model_dir), preset, seed)
     epochs = epochs or cfg["epochs"]
     batch_size = batch_size or cfg["batch_size"]
     lr = lr or cfg["lr"]
@@ -217,6 +221,23 @@ def train_autoencoder(
     size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 size_correction=size_correction, n_points=n,
-                meshing="ball_pivoting" if loss_kind == "chamfer" else "template",
+                meshing="ball_pivoting" if loss_kind == "chamfer" else "template", autoencoder={"kind": "point"},
+                training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
+    return block
+
+
+def _train_linear(data_dir: Path, model_dir: Path, preset: str, seed: int) -> dict:
+    """The linear kind: fitted in closed form (seconds), card written as for the point kind."""
+    from services.trainer.linear_autoencoder import train_linear_autoencoder
+
+    points = load_points(data_dir)
+    scale = preprocess.fit_scale(points)
+    model_dir.mkdir(parents=True, exist_ok=True)
+    block, model, train, val = train_linear_autoencoder(points, model_dir, scale, seed)
+    block["reconstruction"] = reconstruction_sizes(model, points[train], None, scale)
+    block["reconstruction_validation"] = reconstruction_sizes(model, points[val], None, scale)
+    update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
+                size_correction=1.0 / block["reconstruction"]["D_ratio_median"], n_points=points.shape[1],
+                meshing="template", autoencoder={"kind": "linear"},
                 training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
     return block

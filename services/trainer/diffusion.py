@@ -21,6 +21,28 @@ from services.trainer.common import EMA, load_checkpoint, model_version, save_ch
 
 CHECKPOINT = "diffusion_ckpt.pt"
 LATENT_MEAN = "latent_mean.npy"  # (784,) float32 per-channel mean of the training latents
+LATENT_STD = "latent_std.npy"  # (784,) float32 per-channel scale (latent_scale "channel")
+#: Per-channel scales below this fraction of the largest are raised to it ("channel" scaling).
+CHANNEL_FLOOR = 1e-3
+
+
+def latent_scaling(z: np.ndarray, kind: str) -> tuple[np.ndarray, float | np.ndarray]:
+    """The per-channel mean and the scale of the training latents z (N, 784).
+
+    `scalar`: one scale for all channels. The paper's latents need it: their channel means spread far
+    more than the grains vary within a channel, and a per-channel scale amplifies channels of tiny
+    variance through a decoder that does not attenuate them (tried: more under-dispersed, not less).
+    `channel`: one scale per channel, floored at CHANNEL_FLOOR of the largest. For the linear
+    autoencoder, whose decoder is orthonormal: a channel's error comes back scaled by its own spread,
+    while one scalar would leave the size axis 25 times the others and mostly un-noised at t = T.
+    """
+    mean = z.mean(axis=0).astype(np.float32)
+    if kind == "scalar":
+        return mean, float((z - mean).std())
+    if kind == "channel":
+        std = z.std(axis=0)
+        return mean, np.maximum(std, CHANNEL_FLOOR * std.max()).astype(np.float32)
+    raise ValueError(f"unknown latent_scale {kind!r} (scalar or channel)")
 
 
 def learning_rate(base: float, step: int, steps: int, schedule: str) -> float:
@@ -76,12 +98,10 @@ def train_diffusion(
     if card.get("dataset_hash") != preprocess.dataset_hash(points):
         raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
     z = encode_grains(model_dir, points)
-    # per-channel mean, one scalar scale: the channel means spread far more than the grains vary
-    # within a channel, so a scalar mean would leave the data a small wiggle around a large offset;
-    # a per-channel scale would amplify channels of tiny variance (tried: more under-dispersed, not less)
-    latent_mean = z.mean(axis=0).astype(np.float32)
-    latent_std = float((z - latent_mean).std())
+    latent_mean, latent_std = latent_scaling(z, dcfg.get("latent_scale", "scalar"))
     np.save(model_dir / LATENT_MEAN, latent_mean)
+    if isinstance(latent_std, np.ndarray):
+        np.save(model_dir / LATENT_STD, latent_std)
     x0_all = torch.from_numpy((z - latent_mean) / latent_std)
 
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
@@ -140,7 +160,8 @@ def train_diffusion(
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
     version = model_version(preset, card["dataset_hash"], [model_dir / "autoencoder.pt", model_dir / "denoiser.pt"])
     update_card(model_dir, version=version, preset=preset,
-                latent_mean=LATENT_MEAN, latent_std=latent_std, denoiser=cfg["denoiser"],
+                latent_mean=LATENT_MEAN, latent_std=LATENT_STD if isinstance(latent_std, np.ndarray) else latent_std,
+                denoiser=cfg["denoiser"],
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)"},
                 training={"data": str(data_dir), "diffusion": block},
                 **({} if "sampling" in card else {"sampling": cfg["sampling"]}))

@@ -26,6 +26,11 @@ def read_card(model_dir: str | Path) -> dict:
     return json.loads(path.read_text())
 
 
+def autoencoder_kind(card: dict) -> str:
+    """The card's autoencoder kind (`point` for cards written before there was a choice)."""
+    return (card.get("autoencoder") or {}).get("kind", "point")
+
+
 def update_card(model_dir: str | Path, **fields) -> dict:
     """Merge `fields` into the card (dict values merged one level deep), write it atomically, return it."""
     model_dir = Path(model_dir)

@@ -1,5 +1,8 @@
 """Training presets: `paper` (the paper's settings, GPU), `cpu` (trains on two CPU cores), `tiny` (tests).
 
+`paper` and `tiny` train the paper's point-cloud autoencoder; `cpu` fits the linear autoencoder of
+grains in template order (sandgen.model.autoencoder) and scales its latents per channel.
+
 Each preset gives the autoencoder schedule, the denoiser config (stored in model.json), the
 diffusion training schedule and the initial sampling defaults (`sandgen bench sampling
 --write-card` replaces them with the K chosen from the measured curve).
@@ -17,9 +20,10 @@ PRESETS = {
         "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
-        "autoencoder": {"epochs": 300, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},
+        "autoencoder": {"kind": "linear"},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
-        "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000},
+        "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
+                      "latent_scale": "channel"},
         "sampling": {"default_sampler": "ddim", "default_steps": 50},
     },
     "tiny": {

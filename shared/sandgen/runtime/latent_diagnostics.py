@@ -75,7 +75,7 @@ def bench_latents(model_dir: Path | None, reference_dir: Path, n: int = 768, see
     z_ref = encode_grains(sampler.model_dir, load_points(reference_dir))
     groups = channel_groups(z_ref)
     z_gen = sampler.sample_latents(n, np.random.default_rng(seed), progress=progress)
-    std, mean = sampler.card["latent_std"], sampler.latent_mean
+    std, mean = sampler.latent_std, sampler.latent_mean
     rng = np.random.default_rng(seed + 1)
     pick = rng.choice(len(z_ref), size=min(n_renoise, len(z_ref)), replace=False)
     x0 = (z_ref[pick] - mean) / std

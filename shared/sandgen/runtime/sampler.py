@@ -15,13 +15,14 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from sandgen.extras import require
-from sandgen.model.card import CARD
+from sandgen.model.card import CARD, autoencoder_kind
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
 
 BACKENDS = ("onnx", "torch")
-#: Files each backend reads besides model.json and the card's latent_mean.
-BACKEND_FILES = {"onnx": ("denoiser.onnx", "decoder.onnx"), "torch": ("autoencoder.pt", "denoiser.pt", "node2vec.npy")}
+#: Files each backend reads besides model.json and the card's latent_mean (and latent_std when it names
+#: a file); the torch backend of a `point` autoencoder also reads node2vec.npy.
+BACKEND_FILES = {"onnx": ("denoiser.onnx", "decoder.onnx"), "torch": ("autoencoder.pt", "denoiser.pt")}
 CARD_KEYS = ("scale_mm", "latent_mean", "latent_std", "denoiser", "n_points", "diffusion")
 
 
@@ -48,6 +49,10 @@ def read_model_card(model_dir: Path, backend: str) -> dict:
     if lacking:
         raise FileNotFoundError(f"{model_dir} is not a trained model directory ({CARD} lacks {', '.join(lacking)})")
     files = [str(card["latent_mean"]), *BACKEND_FILES[backend]]
+    if isinstance(card["latent_std"], str):
+        files.append(card["latent_std"])
+    if backend == "torch" and autoencoder_kind(card) == "point":
+        files.append("node2vec.npy")
     absent = [f for f in files if not (model_dir / f).is_file()]
     if absent:
         raise FileNotFoundError(f"model {model_dir} lacks {', '.join(absent)} (needed by the {backend} backend)")
@@ -65,15 +70,16 @@ def _torch_backend(model_dir: Path, card: dict, threads: int | None):
     require("torch", "the torch backend")
     import torch
 
-    from sandgen.model.autoencoder import PointAutoencoder
+    from sandgen.model.autoencoder import build_autoencoder
     from sandgen.model.card import load_weights
     from sandgen.model.denoisers import build_denoiser
 
     if threads:
         torch.set_num_threads(threads)
-    feats_dims = _load_npy(model_dir / "node2vec.npy").shape[1]
+    kind = autoencoder_kind(card)
+    channels = 3 + _load_npy(model_dir / "node2vec.npy").shape[1] if kind == "point" else None
     try:
-        ae = load_weights(PointAutoencoder(n_points=card["n_points"], in_channels=3 + feats_dims), model_dir / "autoencoder.pt")
+        ae = load_weights(build_autoencoder(kind, card["n_points"], channels), model_dir / "autoencoder.pt")
         net = load_weights(build_denoiser(card["denoiser"]), model_dir / "denoiser.pt")
     except FileNotFoundError:
         raise
@@ -139,6 +145,8 @@ class Sampler:
         self.model_version = self.card.get("version", "unknown")
         self.diffusion = GaussianDiffusion(linear_betas(self.card["diffusion"]["timesteps"]))
         self.latent_mean = _load_npy(self.model_dir / self.card["latent_mean"]).astype(np.float32)
+        std = self.card["latent_std"]  # one scale, or a file of one per channel
+        self.latent_std = _load_npy(self.model_dir / std).astype(np.float32) if isinstance(std, str) else np.float32(std)
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
@@ -155,7 +163,7 @@ class Sampler:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
                 x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps)
-                out.append(x0 * np.float32(self.card["latent_std"]) + self.latent_mean)
+                out.append(x0 * self.latent_std + self.latent_mean)
                 bar.update(b)
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
 

@@ -1,0 +1,74 @@
+"""The `cpu` preset's linear autoencoder: principal axes in closed form, per-channel latent scales,
+exported and sampled like the paper's network."""
+
+import numpy as np
+import pytest
+import torch
+
+from sandgen.data import preprocess
+from sandgen.data.folder import load_points
+from sandgen.model.card import read_card
+from sandgen.model.encoding import encode_grains
+from sandgen.runtime import load_sampler
+from services.trainer.autoencoder import train_autoencoder
+from services.trainer.diffusion import CHANNEL_FLOOR, latent_scaling, train_diffusion
+from services.trainer.export import export_model
+
+
+@pytest.fixture(scope="module")
+def linear_model(grain_folder, tmp_path_factory):
+    root = tmp_path_factory.mktemp("linear")
+    model_dir = root / "model"
+    block = train_autoencoder(grain_folder, model_dir, preset="cpu", run_dir=root / "runs", progress=False)
+    train_diffusion(grain_folder, model_dir, preset="cpu", run_dir=root / "runs", steps=4, batch_size=8,
+                    checkpoint_every=2, progress=False)
+    export_model(model_dir)
+    return model_dir, block
+
+
+def test_linear_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_folder, linear_model):
+    model_dir, block = linear_model
+    card = read_card(model_dir)
+    assert card["autoencoder"] == {"kind": "linear"} and card["meshing"] == "template"
+    assert block["split"] == "grains" and block["train_grains"] == 38 and len(block["validation_grains"]) == 10
+    points = load_points(grain_folder)
+    train = np.setdiff1d(np.arange(len(points)), block["validation_grains"])
+    z = encode_grains(model_dir, points)
+    from sandgen.model.encoding import load_autoencoder
+
+    ae = load_autoencoder(model_dir)
+    rec = ae.decode(torch.from_numpy(z)).numpy()
+    truth = preprocess.normalise(points, card["scale_mm"])
+    # 38 training grains span their own principal axes: they come back to float error
+    assert np.abs(rec[train] - truth[train]).max() < 1e-5
+    # grains the fit never saw come back close but not exact
+    val_err = np.abs(rec[block["validation_grains"]] - truth[block["validation_grains"]]).max()
+    assert 1e-5 < val_err < 0.5
+    v = ae.components.numpy()[: block["components"]]
+    np.testing.assert_allclose(v @ v.T, np.eye(len(v)), atol=1e-5)
+    assert card["size_correction"] == pytest.approx(1.0, abs=1e-4)
+
+
+def test_channel_scales_are_floored_and_the_scalar_scale_is_one_number():
+    rng = np.random.default_rng(0)
+    z = rng.standard_normal((200, 5)) * np.array([3.0, 1.0, 0.1, 1e-6, 0.0])
+    mean, std = latent_scaling(z, "channel")
+    assert std.shape == (5,) and std[0] == pytest.approx(z[:, 0].std(), rel=1e-6)
+    assert std[3] == std[4] == pytest.approx(CHANNEL_FLOOR * std[0], rel=1e-6)
+    mean, scalar = latent_scaling(z, "scalar")
+    assert isinstance(scalar, float) and scalar == pytest.approx(float((z - mean).std()))
+    with pytest.raises(ValueError, match="latent_scale"):
+        latent_scaling(z, "pca")
+
+
+def test_linear_model_samples_alike_on_both_backends(linear_model):
+    model_dir, _ = linear_model
+    card = read_card(model_dir)
+    assert card["latent_std"] == "latent_std.npy" and np.load(model_dir / "latent_std.npy").shape == (784,)
+    onnx_s, torch_s = load_sampler(model_dir, "onnx"), load_sampler(model_dir, "torch")
+    z = np.random.default_rng(1).standard_normal((3, 784)).astype(np.float32)
+    assert np.abs(onnx_s.decode(z) - torch_s.decode(z)).max() < 1e-4
+    a = onnx_s.sample(4, seed=3, steps=5, sampler="ddim")
+    b = torch_s.sample(4, seed=3, steps=5, sampler="ddim")
+    assert a.shape == (4, 600, 3) and np.abs(a - b).max() < 1e-3 * card["scale_mm"]
+    assert not (model_dir / "node2vec.npy").exists()  # the linear kind reads points alone
