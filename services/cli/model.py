@@ -43,7 +43,7 @@ def train_autoencoder_cmd(
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     fitted = (f"{block['components']} principal axes ({100 * block['variance_kept']:.3f} % of the variance), "
-              f"val RMS {block['val_rms_um']:.2f} um" if block.get("kind") == "linear" else f"{block['epochs']} epochs")
+              f"val RMS {block['val_rms_um']:.2f} um" if block.get("kind") == "radial" else f"{block['epochs']} epochs")
     emit(block, as_json, f"autoencoder: {fitted}, val Chamfer {block['val_chamfer']:.3e} "
                          f"({block['val_chamfer_mm2']:.3e} mm^2), size ratio {block['val_size_ratio']:.3f}")
 

@@ -83,7 +83,7 @@ def evaluate(model: PointAutoencoder, x: torch.Tensor, y: torch.Tensor, loss: st
 @torch.no_grad()
 def reconstruction_sizes(model, points_mm: np.ndarray, features: np.ndarray | None, scale_mm: float) -> dict:
     """How the reconstructions of the (unrotated) grains compare in size D with the grains (features:
-    the point kind's node2vec features; None for the linear kind, which reads the points alone).
+    the point kind's node2vec features; None for the radial kind, which reads the points alone).
 
     Returns
     -------
@@ -133,8 +133,8 @@ def train_autoencoder(
     """
     set_threads(threads)
     cfg = get_preset(preset)["autoencoder"]
-    if cfg.get("kind", "point") == "linear":
-        return _train_linear(data_dir, Path(model_dir), preset, seed)
+    if cfg.get("kind", "point") == "radial":
+        return _train_radial(data_dir, Path(model_dir), preset, seed)
     epochs = epochs or cfg["epochs"]
     batch_size = batch_size or cfg["batch_size"]
     lr = lr or cfg["lr"]
@@ -226,18 +226,18 @@ def train_autoencoder(
     return block
 
 
-def _train_linear(data_dir: Path, model_dir: Path, preset: str, seed: int) -> dict:
-    """The linear kind: fitted in closed form (seconds), card written as for the point kind."""
-    from services.trainer.linear_autoencoder import train_linear_autoencoder
+def _train_radial(data_dir: Path, model_dir: Path, preset: str, seed: int) -> dict:
+    """The radial kind: fitted in closed form (seconds), card written as for the point kind."""
+    from services.trainer.radial_autoencoder import train_radial_autoencoder
 
     points = load_points(data_dir)
     scale = preprocess.fit_scale(points)
     model_dir.mkdir(parents=True, exist_ok=True)
-    block, model, train, val = train_linear_autoencoder(points, model_dir, scale, seed)
+    block, model, train, val = train_radial_autoencoder(points, model_dir, scale, seed)
     block["reconstruction"] = reconstruction_sizes(model, points[train], None, scale)
     block["reconstruction_validation"] = reconstruction_sizes(model, points[val], None, scale)
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 size_correction=1.0 / block["reconstruction"]["D_ratio_median"], n_points=points.shape[1],
-                meshing="template", autoencoder={"kind": "linear"},
+                meshing="template", autoencoder={"kind": "radial"},
                 training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
     return block

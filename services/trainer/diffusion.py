@@ -32,9 +32,9 @@ def latent_scaling(z: np.ndarray, kind: str) -> tuple[np.ndarray, float | np.nda
     `scalar`: one scale for all channels. The paper's latents need it: their channel means spread far
     more than the grains vary within a channel, and a per-channel scale amplifies channels of tiny
     variance through a decoder that does not attenuate them (tried: more under-dispersed, not less).
-    `channel`: one scale per channel, floored at CHANNEL_FLOOR of the largest. For the linear
-    autoencoder, whose decoder is orthonormal: a channel's error comes back scaled by its own spread,
-    while one scalar would leave the size axis 25 times the others and mostly un-noised at t = T.
+    `channel`: one scale per channel, floored at CHANNEL_FLOOR of the largest. For the radial
+    autoencoder, whose axes are orthonormal: a channel's error comes back scaled by its own spread,
+    while one scalar would leave the size axis far above the others and mostly un-noised at t = T.
     """
     mean = z.mean(axis=0).astype(np.float32)
     if kind == "scalar":

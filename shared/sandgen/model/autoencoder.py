@@ -1,16 +1,20 @@
 """The autoencoders: 600-point grains <-> a 784 latent (28 x 28).
 
 `point` is the paper's point-cloud network (600 x 11 inputs: points and node2vec features).
-`linear` is the optimal linear autoencoder of grains in template order: the principal axes of the
-training grains' 1,800-vectors (vertex i along template direction i), fitted in closed form.
+`radial` is linear in the log-radii of grains in template order (vertex i on template direction i
+from the grain's star centre): the principal axes of the training grains' log-radii, in closed form.
 """
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import torch
 from torch import nn
 
 LATENT_DIM = 784  # 28 x 28
+MAX_RADIUS = 4.0  # the radial decoder's cap, in model units
 
 
 class PointAutoencoder(nn.Module):
@@ -51,8 +55,13 @@ class PointAutoencoder(nn.Module):
         return self.decode(self.encode(x))
 
 
-class LinearAutoencoder(nn.Module):
-    """z = V (x - mean), x = V^T z + mean on flattened (n, 3) grains; V holds orthonormal rows.
+class RadialAutoencoder(nn.Module):
+    """A grain in template order is a radius along each template direction u_i from its star centre;
+    its log-radii are a 600-vector, and z = V (log r - mean), log r = V^T z + mean, with V holding
+    orthonormal rows (the principal axes of the training grains' log-radii).
+
+    Size is a constant added to the log-radii and shape the rest, so the latent separates them; and
+    every decoded grain is star-shaped over the template, so the template's triangles mesh it.
 
     Parameters
     ----------
@@ -61,32 +70,50 @@ class LinearAutoencoder(nn.Module):
 
     def __init__(self, n_points: int = 600, latent: int = LATENT_DIM):
         super().__init__()
+        from sandgen.geometry.template import sphere_template
+
         self.n_points = n_points
-        self.register_buffer("mean", torch.zeros(3 * n_points))
-        self.register_buffer("components", torch.zeros(latent, 3 * n_points))
+        u = torch.from_numpy(np.asarray(sphere_template(n_points).directions, dtype=np.float32))
+        projector = torch.eye(3)[None] - u[:, :, None] * u[:, None, :]  # (I - u u^T) per direction
+        self.register_buffer("directions", u, persistent=False)  # the template's: not stored
+        self.register_buffer("projector", projector, persistent=False)
+        self.register_buffer("centre_solve", torch.linalg.inv(projector.sum(0)), persistent=False)
+        self.register_buffer("mean", torch.zeros(n_points))
+        self.register_buffer("components", torch.zeros(latent, n_points))
+
+    def log_radii(self, points: torch.Tensor) -> torch.Tensor:
+        """(B, n, 3) grains -> (B, n) log-radii from the star centre c that best puts vertex i on the
+        ray c + r u_i (least squares: sum_i (I - u_i u_i^T)(v_i - c) = 0)."""
+        c = torch.einsum("ij,bj->bi", self.centre_solve, torch.einsum("vij,bvj->bi", self.projector, points))
+        r = torch.einsum("bvj,vj->bv", points - c[:, None, :], self.directions)
+        return torch.log(r.clamp_min(1e-6))
 
     def encode(self, points: torch.Tensor) -> torch.Tensor:
-        """(B, n, 3) centred, normalised grains in template order -> (B, 784) latents."""
-        return (points.reshape(len(points), -1) - self.mean) @ self.components.T
+        """(B, n, 3) grains in template order (model units) -> (B, 784) latents."""
+        return (self.log_radii(points) - self.mean) @ self.components.T
 
     def decode(self, z: torch.Tensor) -> torch.Tensor:
-        """(B, 784) latents -> (B, n, 3) points (model units)."""
-        return (z @ self.components + self.mean).reshape(-1, self.n_points, 3)
+        """(B, 784) latents -> (B, n, 3) points (model units), star centre at the origin.
+
+        Radii are capped at MAX_RADIUS model units (every training point lies within 1), so a wild
+        latent gives a grain far out of range, never an overflow."""
+        log_r = (z @ self.components + self.mean).clamp_max(math.log(MAX_RADIUS))
+        return torch.exp(log_r)[:, :, None] * self.directions
 
     def forward(self, points: torch.Tensor) -> torch.Tensor:
         return self.decode(self.encode(points))
 
 
 #: The autoencoder kinds of a card's `autoencoder.kind` (a card without one is `point`).
-KINDS = ("point", "linear")
+KINDS = ("point", "radial")
 
 
 def build_autoencoder(kind: str, n_points: int, in_channels: int | None = None) -> nn.Module:
     """An untrained autoencoder of `kind` (in_channels: the point kind's 3 + node2vec dimensions)."""
     if kind == "point":
         return PointAutoencoder(n_points=n_points, in_channels=in_channels or 11)
-    if kind == "linear":
-        return LinearAutoencoder(n_points=n_points)
+    if kind == "radial":
+        return RadialAutoencoder(n_points=n_points)
     raise ValueError(f"unknown autoencoder kind {kind!r}: one of {', '.join(KINDS)}")
 
 

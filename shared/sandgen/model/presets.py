@@ -1,6 +1,6 @@
 """Training presets: `paper` (the paper's settings, GPU), `cpu` (trains on two CPU cores), `tiny` (tests).
 
-`paper` and `tiny` train the paper's point-cloud autoencoder; `cpu` fits the linear autoencoder of
+`paper` and `tiny` train the paper's point-cloud autoencoder; `cpu` fits the radial autoencoder of
 grains in template order (sandgen.model.autoencoder) and scales its latents per channel.
 
 Each preset gives the autoencoder schedule, the denoiser config (stored in model.json), the
@@ -20,7 +20,7 @@ PRESETS = {
         "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
-        "autoencoder": {"kind": "linear"},
+        "autoencoder": {"kind": "radial"},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
                       "latent_scale": "channel"},

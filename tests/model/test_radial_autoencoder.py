@@ -1,5 +1,5 @@
-"""The `cpu` preset's linear autoencoder: principal axes in closed form, per-channel latent scales,
-exported and sampled like the paper's network."""
+"""The `cpu` preset's radial autoencoder: principal axes of log-radii in closed form, per-channel
+latent scales, exported and sampled like the paper's network."""
 
 import numpy as np
 import pytest
@@ -16,8 +16,8 @@ from services.trainer.export import export_model
 
 
 @pytest.fixture(scope="module")
-def linear_model(grain_folder, tmp_path_factory):
-    root = tmp_path_factory.mktemp("linear")
+def radial_model(grain_folder, tmp_path_factory):
+    root = tmp_path_factory.mktemp("radial")
     model_dir = root / "model"
     block = train_autoencoder(grain_folder, model_dir, preset="cpu", run_dir=root / "runs", progress=False)
     train_diffusion(grain_folder, model_dir, preset="cpu", run_dir=root / "runs", steps=4, batch_size=8,
@@ -26,10 +26,10 @@ def linear_model(grain_folder, tmp_path_factory):
     return model_dir, block
 
 
-def test_linear_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_folder, linear_model):
-    model_dir, block = linear_model
+def test_radial_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_folder, radial_model):
+    model_dir, block = radial_model
     card = read_card(model_dir)
-    assert card["autoencoder"] == {"kind": "linear"} and card["meshing"] == "template"
+    assert card["autoencoder"] == {"kind": "radial"} and card["meshing"] == "template"
     assert block["split"] == "grains" and block["train_grains"] == 38 and len(block["validation_grains"]) == 10
     points = load_points(grain_folder)
     train = np.setdiff1d(np.arange(len(points)), block["validation_grains"])
@@ -38,12 +38,17 @@ def test_linear_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_
 
     ae = load_autoencoder(model_dir)
     rec = ae.decode(torch.from_numpy(z)).numpy()
+    rec = rec - rec.mean(1, keepdims=True)  # the decoder puts the star centre at the origin
     truth = preprocess.normalise(points, card["scale_mm"])
     # 38 training grains span their own principal axes: they come back to float error
     assert np.abs(rec[train] - truth[train]).max() < 1e-5
     # grains the fit never saw come back close but not exact
     val_err = np.abs(rec[block["validation_grains"]] - truth[block["validation_grains"]]).max()
     assert 1e-5 < val_err < 0.5
+    # decoded grains lie on the template's rays from the origin
+    u = ae.directions.numpy()
+    dec = ae.decode(torch.from_numpy(z[:3])).numpy()
+    np.testing.assert_allclose(dec, np.linalg.norm(dec, axis=-1, keepdims=True) * u[None], atol=1e-6)
     v = ae.components.numpy()[: block["components"]]
     np.testing.assert_allclose(v @ v.T, np.eye(len(v)), atol=1e-5)
     assert card["size_correction"] == pytest.approx(1.0, abs=1e-4)
@@ -61,8 +66,8 @@ def test_channel_scales_are_floored_and_the_scalar_scale_is_one_number():
         latent_scaling(z, "pca")
 
 
-def test_linear_model_samples_alike_on_both_backends(linear_model):
-    model_dir, _ = linear_model
+def test_radial_model_samples_alike_on_both_backends(radial_model):
+    model_dir, _ = radial_model
     card = read_card(model_dir)
     assert card["latent_std"] == "latent_std.npy" and np.load(model_dir / "latent_std.npy").shape == (784,)
     onnx_s, torch_s = load_sampler(model_dir, "onnx"), load_sampler(model_dir, "torch")
@@ -71,4 +76,4 @@ def test_linear_model_samples_alike_on_both_backends(linear_model):
     a = onnx_s.sample(4, seed=3, steps=5, sampler="ddim")
     b = torch_s.sample(4, seed=3, steps=5, sampler="ddim")
     assert a.shape == (4, 600, 3) and np.abs(a - b).max() < 1e-3 * card["scale_mm"]
-    assert not (model_dir / "node2vec.npy").exists()  # the linear kind reads points alone
+    assert not (model_dir / "node2vec.npy").exists()  # the radial kind reads points alone
