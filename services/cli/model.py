@@ -42,7 +42,7 @@ def train_autoencoder_cmd(
                                   loss=loss, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
-    fitted = (f"{block['components']} principal axes ({100 * block['variance_kept']:.3f} % of the variance), "
+    fitted = (f"{block['rank']} principal axes ({100 * block['variance_kept']:.3f} % of the variance), "
               f"val RMS {block['val_rms_um']:.2f} um" if block.get("kind") == "radial" else f"{block['epochs']} epochs")
     emit(block, as_json, f"autoencoder: {fitted}, val Chamfer {block['val_chamfer']:.3e} "
                          f"({block['val_chamfer_mm2']:.3e} mm^2), size ratio {block['val_size_ratio']:.3f}")
@@ -56,6 +56,8 @@ def train_diffusion_cmd(
     steps: Optional[int] = typer.Option(None, help="Override the preset's training steps."),
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
+    latent_scale: Optional[str] = typer.Option(None, help="Override the preset's latent scaling: scalar, channel or sqrt."),
+    min_snr_gamma: Optional[float] = typer.Option(None, help="Weight the noise loss by min(SNR, gamma) / SNR."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -72,7 +74,7 @@ def train_diffusion_cmd(
         fail(f"unknown preset {preset!r}: one of {', '.join(PRESETS)}")
     try:
         block = train_diffusion(data, out, preset=preset, run_dir=runs, steps=steps, batch_size=batch_size, lr=lr,
-                                max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                latent_scale=latent_scale, min_snr_gamma=min_snr_gamma, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     emit(block, as_json, f"diffusion: {block['steps']} steps in {block['wall_s']} s, final loss {block['final_loss']}")

@@ -134,7 +134,7 @@ def train_autoencoder(
     set_threads(threads)
     cfg = get_preset(preset)["autoencoder"]
     if cfg.get("kind", "point") == "radial":
-        return _train_radial(data_dir, Path(model_dir), preset, seed)
+        return _train_radial(data_dir, Path(model_dir), preset, seed, cfg.get("band_start"))
     epochs = epochs or cfg["epochs"]
     batch_size = batch_size or cfg["batch_size"]
     lr = lr or cfg["lr"]
@@ -226,18 +226,18 @@ def train_autoencoder(
     return block
 
 
-def _train_radial(data_dir: Path, model_dir: Path, preset: str, seed: int) -> dict:
+def _train_radial(data_dir: Path, model_dir: Path, preset: str, seed: int, band_start: int | None) -> dict:
     """The radial kind: fitted in closed form (seconds), card written as for the point kind."""
     from services.trainer.radial_autoencoder import train_radial_autoencoder
 
     points = load_points(data_dir)
     scale = preprocess.fit_scale(points)
     model_dir.mkdir(parents=True, exist_ok=True)
-    block, model, train, val = train_radial_autoencoder(points, model_dir, scale, seed)
+    block, model, train, val = train_radial_autoencoder(points, model_dir, scale, seed, band_start)
     block["reconstruction"] = reconstruction_sizes(model, points[train], None, scale)
     block["reconstruction_validation"] = reconstruction_sizes(model, points[val], None, scale)
     update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
                 size_correction=1.0 / block["reconstruction"]["D_ratio_median"], n_points=points.shape[1],
-                meshing="template", autoencoder={"kind": "radial"},
+                meshing="template", autoencoder={"kind": "radial", "rank": model.rank, "band_start": model.band_start},
                 training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
     return block

@@ -12,7 +12,7 @@ from tqdm.auto import tqdm
 
 from sandgen.data import preprocess
 from sandgen.data.folder import load_points
-from sandgen.model.card import read_card, save_weights, update_card
+from sandgen.model.card import drawn_channels, read_card, save_weights, update_card
 from sandgen.model.denoisers import build_denoiser, n_parameters
 from sandgen.model.encoding import encode_grains
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
@@ -35,14 +35,29 @@ def latent_scaling(z: np.ndarray, kind: str) -> tuple[np.ndarray, float | np.nda
     `channel`: one scale per channel, floored at CHANNEL_FLOOR of the largest. For the radial
     autoencoder, whose axes are orthonormal: a channel's error comes back scaled by its own spread,
     while one scalar would leave the size axis far above the others and mostly un-noised at t = T.
+    `sqrt`: half-way, the square root of the channel's spread times the median spread, so a channel's
+    scaled spread is sqrt(its spread / the median): the coarse axes stand above the fine ones.
     """
     mean = z.mean(axis=0).astype(np.float32)
     if kind == "scalar":
         return mean, float((z - mean).std())
+    std = z.std(axis=0)
+    floored = np.maximum(std, CHANNEL_FLOOR * std.max())
     if kind == "channel":
-        std = z.std(axis=0)
-        return mean, np.maximum(std, CHANNEL_FLOOR * std.max()).astype(np.float32)
-    raise ValueError(f"unknown latent_scale {kind!r} (scalar or channel)")
+        return mean, floored.astype(np.float32)
+    if kind == "sqrt":
+        typical = np.median(std[std > CHANNEL_FLOOR * std.max()])
+        return mean, np.sqrt(floored * typical).astype(np.float32)
+    raise ValueError(f"unknown latent_scale {kind!r} (scalar, channel or sqrt)")
+
+
+def modelled_channels(card: dict, drawn: slice | None, denoiser: dict) -> dict:
+    """{"channels": c} for an MLP denoiser over a radial latent: the channels before the drawn fine-band
+    direction, else the rank's (the rest are constant); {} otherwise (the MLP reads every channel)."""
+    block = card.get("autoencoder") or {}
+    if denoiser.get("kind") != "mlp" or block.get("kind") != "radial":
+        return {}
+    return {"channels": drawn.start if drawn is not None else block["rank"] + (block.get("band_start") is not None)}
 
 
 def learning_rate(base: float, step: int, steps: int, schedule: str) -> float:
@@ -62,6 +77,8 @@ def train_diffusion(
     steps: int | None = None,
     batch_size: int | None = None,
     lr: float | None = None,
+    latent_scale: str | None = None,
+    min_snr_gamma: float | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -75,7 +92,8 @@ def train_diffusion(
     ----------
     data_dir : the grain folder the autoencoder was trained on (its hash is checked).
     model_dir : model directory holding the trained autoencoder; run_dir : checkpoints (runs/<name>).
-    steps, batch_size, lr : override the preset's; max_minutes : stop at the first checkpoint past this many minutes of this call.
+    steps, batch_size, lr, latent_scale, min_snr_gamma : override the preset's (latent_scale: see
+    latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses); max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -98,7 +116,12 @@ def train_diffusion(
     if card.get("dataset_hash") != preprocess.dataset_hash(points):
         raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
     z = encode_grains(model_dir, points)
-    latent_mean, latent_std = latent_scaling(z, dcfg.get("latent_scale", "scalar"))
+    drawn = drawn_channels(card) if dcfg.get("band_direction") == "drawn" else None
+    if drawn is not None:
+        z[:, drawn] = 0.0  # the band's direction is drawn at sampling time, not diffused
+    latent_scale = latent_scale or dcfg.get("latent_scale", "scalar")
+    min_snr_gamma = min_snr_gamma or dcfg.get("min_snr_gamma")
+    latent_mean, latent_std = latent_scaling(z, latent_scale)
     np.save(model_dir / LATENT_MEAN, latent_mean)
     if isinstance(latent_std, np.ndarray):
         np.save(model_dir / LATENT_STD, latent_std)
@@ -106,7 +129,8 @@ def train_diffusion(
 
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
     torch.manual_seed(seed)
-    net = build_denoiser(cfg["denoiser"])
+    denoiser_cfg = {**cfg["denoiser"], **modelled_channels(card, drawn, cfg["denoiser"])}
+    net = build_denoiser(denoiser_cfg)
     opt = torch.optim.Adam(net.parameters(), lr=lr)
     ema = EMA(net, dcfg["ema"])
     step, history, wall = 0, [], 0.0
@@ -127,7 +151,7 @@ def train_diffusion(
         idx = torch.from_numpy(rng.integers(0, len(x0_all), batch_size))
         t = torch.from_numpy(rng.integers(0, diffusion.num_timesteps, batch_size))
         noise = torch.from_numpy(rng.standard_normal((batch_size, x0_all.shape[1])).astype(np.float32))
-        losses = diffusion.training_losses(net, x0_all[idx], t, noise)
+        losses = diffusion.training_losses(net, x0_all[idx], t, noise, min_snr_gamma=min_snr_gamma)
         loss = losses["loss"].mean()
         for group in opt.param_groups:
             group["lr"] = learning_rate(lr, step, steps, schedule)
@@ -155,14 +179,16 @@ def train_diffusion(
 
     ema.copy_to(net)
     save_weights(net, model_dir / "denoiser.pt", half=True)
-    block = {"steps": step, "batch_size": batch_size, "lr": lr, "lr_schedule": schedule, "ema": dcfg["ema"], "wall_s": round(wall, 1),
+    block = {"steps": step, "batch_size": batch_size, "lr": lr, "lr_schedule": schedule, "latent_scale": latent_scale,
+             "min_snr_gamma": min_snr_gamma, "ema": dcfg["ema"], "wall_s": round(wall, 1),
              "threads": threads, "grains": len(points), "parameters": n_parameters(net),
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
     version = model_version(preset, card["dataset_hash"], [model_dir / "autoencoder.pt", model_dir / "denoiser.pt"])
     update_card(model_dir, version=version, preset=preset,
                 latent_mean=LATENT_MEAN, latent_std=LATENT_STD if isinstance(latent_std, np.ndarray) else latent_std,
-                denoiser=cfg["denoiser"],
-                diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)"},
+                denoiser=denoiser_cfg,
+                diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)",
+                           "band_direction": "drawn" if drawn is not None else "diffused"},
                 training={"data": str(data_dir), "diffusion": block},
                 **({} if "sampling" in card else {"sampling": cfg["sampling"]}))
     return block

@@ -44,3 +44,23 @@ def test_vector_denoiser_starts_at_zero_output():
     eps, v = net(torch.randn(4, 784), torch.tensor([0, 1, 2, 3]))
     assert eps.abs().max().item() == 0.0 and v.abs().max().item() == 0.0
     assert n_parameters(net) > 0
+
+
+def test_vector_denoiser_on_some_channels_reads_only_those():
+    torch.manual_seed(0)
+    net = VectorDenoiser(hidden=32, blocks=1, time_dim=16, channels=5)
+    for p in net.parameters():  # move off the zero start so the MLP's output shows
+        torch.nn.init.normal_(p, std=0.1)
+    x, t = torch.randn(3, 784), torch.tensor([5, 500, 900])
+    with torch.no_grad():
+        eps, v = net(x, t)
+    changed = x.clone()
+    changed[:, 5:] += 10.0
+    with torch.no_grad():
+        eps2, v2 = net(changed, t)
+        gain = net.gain(net.time_act(net.time(t)))
+    assert torch.allclose(v, v2) and float(v[:, 5:].abs().max()) == 0.0  # the MLP never sees channel 5 on
+    assert torch.allclose(eps2[:, 5:] - eps[:, 5:], 10.0 * gain[:, 5:], atol=1e-4)  # the gain path alone
+    assert torch.allclose(eps2[:, :5], eps[:, :5])  # the first five depend on themselves only
+    with pytest.raises(ValueError, match="channels"):
+        VectorDenoiser(hidden=8, blocks=1, time_dim=8, channels=0)

@@ -165,3 +165,18 @@ def test_respaced_sampling_stays_bounded_under_a_stray_variance_output(diffusion
 
     x = samplers.respaced(stray, diffusion, (500, 2), np.random.default_rng(0), steps=50)
     assert float(x.std()) < 2.0
+
+
+def test_min_snr_weighting_lowers_the_noise_loss_of_low_noise_steps_only():
+    diffusion = GaussianDiffusion(linear_betas(1000))
+    torch.manual_seed(0)
+    x0, noise = torch.randn(2, 8), torch.randn(2, 8)
+    t = torch.tensor([10, 990])  # SNR far above 5 at t = 10, far below at t = 990
+    denoise = lambda x, ts: (torch.zeros_like(x), torch.zeros_like(x))
+    plain = diffusion.training_losses(denoise, x0, t, noise)
+    weighted = diffusion.training_losses(denoise, x0, t, noise, min_snr_gamma=5.0)
+    snr = diffusion.alphas_cumprod[10] / (1 - diffusion.alphas_cumprod[10])
+    assert torch.allclose(weighted["mse"], plain["mse"])  # the figure recorded stays the plain one
+    simple_w, simple_p = weighted["loss"] - weighted["vb"], plain["loss"] - plain["vb"]
+    assert float(simple_w[0]) == pytest.approx(float(simple_p[0]) * 5.0 / snr, rel=1e-5)
+    assert float(simple_w[1]) == pytest.approx(float(simple_p[1]), rel=1e-6)

@@ -29,7 +29,7 @@ def radial_model(grain_folder, tmp_path_factory):
 def test_radial_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_folder, radial_model):
     model_dir, block = radial_model
     card = read_card(model_dir)
-    assert card["autoencoder"] == {"kind": "radial"} and card["meshing"] == "template"
+    assert card["autoencoder"] == {"kind": "radial", "rank": 37, "band_start": 36} and card["meshing"] == "template"
     assert block["split"] == "grains" and block["train_grains"] == 38 and len(block["validation_grains"]) == 10
     points = load_points(grain_folder)
     train = np.setdiff1d(np.arange(len(points)), block["validation_grains"])
@@ -49,7 +49,7 @@ def test_radial_autoencoder_keeps_the_training_grains_and_splits_by_grain(grain_
     u = ae.directions.numpy()
     dec = ae.decode(torch.from_numpy(z[:3])).numpy()
     np.testing.assert_allclose(dec, np.linalg.norm(dec, axis=-1, keepdims=True) * u[None], atol=1e-6)
-    v = ae.components.numpy()[: block["components"]]
+    v = ae.components.numpy()
     np.testing.assert_allclose(v @ v.T, np.eye(len(v)), atol=1e-5)
     assert card["size_correction"] == pytest.approx(1.0, abs=1e-4)
 
@@ -60,6 +60,8 @@ def test_channel_scales_are_floored_and_the_scalar_scale_is_one_number():
     mean, std = latent_scaling(z, "channel")
     assert std.shape == (5,) and std[0] == pytest.approx(z[:, 0].std(), rel=1e-6)
     assert std[3] == std[4] == pytest.approx(CHANNEL_FLOOR * std[0], rel=1e-6)
+    _, half = latent_scaling(z, "sqrt")  # sqrt(spread * median spread): median of 3, 1, 0.1 is 1
+    assert half[0] == pytest.approx(np.sqrt(std[0] * z[:, 1].std()), rel=1e-6) and half[0] < std[0]
     mean, scalar = latent_scaling(z, "scalar")
     assert isinstance(scalar, float) and scalar == pytest.approx(float((z - mean).std()))
     with pytest.raises(ValueError, match="latent_scale"):
@@ -70,10 +72,42 @@ def test_radial_model_samples_alike_on_both_backends(radial_model):
     model_dir, _ = radial_model
     card = read_card(model_dir)
     assert card["latent_std"] == "latent_std.npy" and np.load(model_dir / "latent_std.npy").shape == (784,)
+    # the fine band's direction (channel 37 of rank 37, band_start 36) is drawn, not diffused:
+    # the MLP reads the 37 channels before it
+    assert card["diffusion"]["band_direction"] == "drawn" and card["denoiser"]["channels"] == 37
     onnx_s, torch_s = load_sampler(model_dir, "onnx"), load_sampler(model_dir, "torch")
+    assert onnx_s.drawn == slice(37, 38)
+    z_gen = onnx_s.sample_latents(64, np.random.default_rng(0), steps=3, sampler="ddim")
+    assert 0.7 < z_gen[:, 37].std() < 1.3  # standard normal draws
     z = np.random.default_rng(1).standard_normal((3, 784)).astype(np.float32)
     assert np.abs(onnx_s.decode(z) - torch_s.decode(z)).max() < 1e-4
     a = onnx_s.sample(4, seed=3, steps=5, sampler="ddim")
     b = torch_s.sample(4, seed=3, steps=5, sampler="ddim")
     assert a.shape == (4, 600, 3) and np.abs(a - b).max() < 1e-3 * card["scale_mm"]
     assert not (model_dir / "node2vec.npy").exists()  # the radial kind reads points alone
+
+
+def test_the_fine_band_is_split_into_amplitude_and_direction_and_comes_back(grain_folder):
+    from services.trainer.radial_autoencoder import fit_radial
+
+    points = load_points(grain_folder)
+    scale = preprocess.fit_scale(points)
+    model, train, _, _ = fit_radial(points, scale, seed=0, band_start=5)
+    assert model.rank == 37 and model.band_start == 5
+    x = torch.from_numpy(preprocess.normalise(points[train], scale))
+    z = model.encode(x)
+    c = model.coefficients(x)
+    w = c[:, 5:] / model.band_scale
+    assert torch.allclose(z[:, :5], c[:, :5])
+    assert torch.allclose(z[:, 5], w.norm(dim=1).log(), atol=1e-5)  # the roughness amplitude
+    assert torch.allclose(z[:, 6:38].norm(dim=1), torch.full((len(z),), np.sqrt(32.0)), rtol=1e-5)
+    assert float(z[:, 38:].abs().max()) == 0.0
+    rec = model.decode(z)
+    rec, x = rec - rec.mean(1, keepdim=True), x - x.mean(1, keepdim=True)
+    assert float((rec - x).abs().max()) < 1e-5
+    # the direction's length does not matter: the amplitude channel alone sets the roughness
+    z2 = z.clone()
+    z2[:, 6:38] *= 3.0
+    assert torch.allclose(model.decode(z2), model.decode(z), atol=1e-6)
+    with pytest.raises(ValueError, match="band_start"):
+        fit_radial(points, scale, seed=0, band_start=0)

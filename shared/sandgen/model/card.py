@@ -31,6 +31,15 @@ def autoencoder_kind(card: dict) -> str:
     return (card.get("autoencoder") or {}).get("kind", "point")
 
 
+def drawn_channels(card: dict) -> slice | None:
+    """The latent channels of a radial autoencoder's fine-band direction (band_start + 1 .. rank), or
+    None when the autoencoder has no fine band."""
+    block = card.get("autoencoder") or {}
+    if block.get("kind") != "radial" or block.get("band_start") is None:
+        return None
+    return slice(block["band_start"] + 1, block["rank"] + 1)
+
+
 def update_card(model_dir: str | Path, **fields) -> dict:
     """Merge `fields` into the card (dict values merged one level deep), write it atomically, return it."""
     model_dir = Path(model_dir)

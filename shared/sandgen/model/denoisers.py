@@ -152,26 +152,33 @@ class MLPBlock(nn.Module):
 
 
 class VectorDenoiser(nn.Module):
-    """A residual MLP over the 784 latent channels (no image prior: the 28 x 28 "pixels" are
-    unrelated max-pooled channels).
+    """A residual MLP over the latent channels (no image prior: the 28 x 28 "pixels" are unrelated
+    max-pooled channels).
 
-    The noise estimate is eps = g(t) * x + F(x, t): a per-channel, time-dependent gain on the input
+    The noise estimate is eps = g(t) * x + F(x_c, t): a per-channel, time-dependent gain on the input
     (zero at the start) plus the MLP. Channels in which the grains hardly vary need eps ~ x /
     sqrt(1 - alpha_bar_t), which the gain gives directly instead of through a hidden width below 784.
+    The MLP reads and writes only the first `channels` channels (all when None): a latent whose other
+    channels are constant (past its rank) or drawn apart (a radial fine band's direction) keeps their
+    noise out of the MLP's input, where it drowns the few channels that carry the grains (docs/experiments.md).
 
     Parameters
     ----------
-    dim : latent size (784); hidden : width; blocks : residual blocks; time_dim : 128.
+    dim : latent size (784); hidden : width; blocks : residual blocks; time_dim : 128; channels : see above.
     """
 
-    def __init__(self, dim: int = SIDE * SIDE, hidden: int = 640, blocks: int = 3, time_dim: int = 128):
+    def __init__(self, dim: int = SIDE * SIDE, hidden: int = 640, blocks: int = 3, time_dim: int = 128,
+                 channels: int | None = None):
         super().__init__()
         self.dim = dim
+        self.channels = dim if channels is None else channels
+        if not 0 < self.channels <= dim:
+            raise ValueError(f"channels must lie in 1..{dim}, got {channels}")
         self.time = TimeEmbedding(time_dim)
         self.time_act = nn.SiLU()
-        self.inp = nn.Linear(dim, hidden)
+        self.inp = nn.Linear(self.channels, hidden)
         self.blocks = nn.ModuleList([MLPBlock(hidden, time_dim) for _ in range(blocks)])
-        self.out = nn.Sequential(nn.LayerNorm(hidden), nn.SiLU(), nn.Linear(hidden, 2 * dim))
+        self.out = nn.Sequential(nn.LayerNorm(hidden), nn.SiLU(), nn.Linear(hidden, 2 * self.channels))
         self.gain = nn.Linear(time_dim, dim)
         for layer in (self.out[-1], self.gain):
             nn.init.zeros_(layer.weight)
@@ -179,17 +186,22 @@ class VectorDenoiser(nn.Module):
 
     def forward(self, x: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(B, 784), (B,) -> eps (B, 784), v (B, 784)."""
+        c = self.channels
         emb = self.time_act(self.time(t))
-        h = self.inp(x)
+        h = self.inp(x[:, :c])
         for block in self.blocks:
             h = block(h, emb)
         out = self.out(h)
-        return out[:, : self.dim] + self.gain(emb) * x, out[:, self.dim :]
+        eps, v = out[:, :c], out[:, c:]
+        if c < self.dim:
+            rest = torch.zeros_like(x[:, c:])  # traced with the batch dimension left free
+            eps, v = torch.cat([eps, rest], dim=1), torch.cat([v, rest], dim=1)
+        return eps + self.gain(emb) * x, v
 
 
 def build_denoiser(config: dict) -> nn.Module:
     """A denoiser from its config: {"kind": "unet", base, mults, attention, time_dim} or
-    {"kind": "mlp", hidden, blocks, time_dim}."""
+    {"kind": "mlp", hidden, blocks, time_dim[, channels]}."""
     args = {k: v for k, v in config.items() if k != "kind"}
     if config.get("kind") == "unet":
         return UNet(**{k: tuple(v) if isinstance(v, list) else v for k, v in args.items()})

@@ -143,13 +143,16 @@ class GaussianDiffusion:
         nll = mean_flat(gaussian_nll(x0, out["mean"], out["log_variance"])) / math.log(2.0)
         return nll.where(t == 0, kl)
 
-    def training_losses(self, denoise, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor) -> dict:
+    def training_losses(self, denoise, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor,
+                        min_snr_gamma: float | None = None) -> dict:
         """The hybrid loss L_simple + lambda L_vlb per sample, the mean stopped in the vlb term.
 
         Parameters
         ----------
         denoise : callable (x_t (B, ...), timesteps (B,) int64) -> (eps, v), each (B, ...).
         x0 : (B, ...) clean latents; t : (B,) steps; noise : (B, ...) standard normal.
+        min_snr_gamma : weight L_simple by min(SNR_t, gamma) / SNR_t (min-SNR weighting, Hang et
+            al. 2023), which lowers the weight of the low-noise steps; None: unweighted.
 
         Returns
         -------
@@ -158,9 +161,13 @@ class GaussianDiffusion:
         xt = self.q_sample(x0, t, noise)
         eps, v = denoise(xt, self.model_timesteps(t))
         mse = mean_flat((noise - eps) ** 2)
+        simple = mse
+        if min_snr_gamma is not None:
+            snr = self._at(self.alphas_cumprod / (1.0 - self.alphas_cumprod), t, mse)
+            simple = mse * snr.clamp(max=min_snr_gamma) / snr
         # lambda * L_vlb = lambda * T * E_t[L_t]: the per-step term weighted by lambda * T
         vb = self.vb_terms(eps.detach(), v, x0, xt, t) * (VLB_WEIGHT * self.num_timesteps)
-        return {"loss": mse + vb, "mse": mse, "vb": vb}
+        return {"loss": simple + vb, "mse": mse, "vb": vb}
 
 
 def spaced_timesteps(num_timesteps: int, steps: int) -> np.ndarray:

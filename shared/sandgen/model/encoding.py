@@ -21,7 +21,7 @@ def load_autoencoder(model_dir: Path) -> nn.Module:
         raise FileNotFoundError(f"{model_dir} has no trained autoencoder (train it first)")
     kind = autoencoder_kind(card)
     channels = 3 + np.load(Path(model_dir) / "node2vec.npy").shape[1] if kind == "point" else None
-    return load_weights(build_autoencoder(kind, n, channels), Path(model_dir) / "autoencoder.pt")
+    return load_weights(build_autoencoder(card.get("autoencoder") or {}, n, channels), Path(model_dir) / "autoencoder.pt")
 
 
 @torch.no_grad()

@@ -20,10 +20,10 @@ PRESETS = {
         "sampling": {"default_sampler": "ancestral", "default_steps": 1000},
     },
     "cpu": {
-        "autoencoder": {"kind": "radial"},
+        "autoencoder": {"kind": "radial", "band_start": 36},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
-                      "latent_scale": "channel"},
+                      "latent_scale": "channel", "band_direction": "drawn"},
         "sampling": {"default_sampler": "ddim", "default_steps": 50},
     },
     "tiny": {

@@ -15,7 +15,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from sandgen.extras import require
-from sandgen.model.card import CARD, autoencoder_kind
+from sandgen.model.card import CARD, autoencoder_kind, drawn_channels
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
 
@@ -79,7 +79,7 @@ def _torch_backend(model_dir: Path, card: dict, threads: int | None):
     kind = autoencoder_kind(card)
     channels = 3 + _load_npy(model_dir / "node2vec.npy").shape[1] if kind == "point" else None
     try:
-        ae = load_weights(build_autoencoder(kind, card["n_points"], channels), model_dir / "autoencoder.pt")
+        ae = load_weights(build_autoencoder(card.get("autoencoder") or {}, card["n_points"], channels), model_dir / "autoencoder.pt")
         net = load_weights(build_denoiser(card["denoiser"]), model_dir / "denoiser.pt")
     except FileNotFoundError:
         raise
@@ -147,6 +147,8 @@ class Sampler:
         self.latent_mean = _load_npy(self.model_dir / self.card["latent_mean"]).astype(np.float32)
         std = self.card["latent_std"]  # one scale, or a file of one per channel
         self.latent_std = _load_npy(self.model_dir / std).astype(np.float32) if isinstance(std, str) else np.float32(std)
+        drawn = self.card["diffusion"].get("band_direction") == "drawn"
+        self.drawn = drawn_channels(self.card) if drawn else None
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
@@ -163,7 +165,10 @@ class Sampler:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
                 x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps)
-                out.append(x0 * self.latent_std + self.latent_mean)
+                z = x0 * self.latent_std + self.latent_mean
+                if self.drawn is not None:  # an isotropic direction for the fine band (its length is ignored)
+                    z[:, self.drawn] = rng.standard_normal((b, self.drawn.stop - self.drawn.start)).astype(np.float32)
+                out.append(z)
                 bar.update(b)
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
 
