@@ -21,6 +21,7 @@ def train_autoencoder_cmd(
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
     loss: Optional[str] = typer.Option(None, help="Override the preset's loss: chamfer, vertex or vertex+chamfer."),
+    band_start: Optional[int] = typer.Option(None, help="Radial kind: leading coefficients kept before the fine band (0: no band)."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop after the epoch that ends past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads (1 keeps a core free for other work)."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -39,7 +40,7 @@ def train_autoencoder_cmd(
         fail(f"{data} is not a grain folder (no manifest.csv)")
     try:
         block = train_autoencoder(data, out, preset=preset, run_dir=runs, epochs=epochs, batch_size=batch_size, lr=lr,
-                                  loss=loss, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                  loss=loss, band_start=band_start, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     fitted = (f"{block['rank']} principal axes ({100 * block['variance_kept']:.3f} % of the variance), "
@@ -56,8 +57,9 @@ def train_diffusion_cmd(
     steps: Optional[int] = typer.Option(None, help="Override the preset's training steps."),
     batch_size: Optional[int] = typer.Option(None, help="Override the preset's batch size."),
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
-    latent_scale: Optional[str] = typer.Option(None, help="Override the preset's latent scaling: scalar, channel or sqrt."),
+    latent_scale: Optional[str] = typer.Option(None, help="Override the preset's latent scaling: scalar or channel."),
     min_snr_gamma: Optional[float] = typer.Option(None, help="Weight the noise loss by min(SNR, gamma) / SNR."),
+    band_direction: Optional[str] = typer.Option(None, help="Radial fine band's direction: drawn at sampling time or diffused."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -74,7 +76,8 @@ def train_diffusion_cmd(
         fail(f"unknown preset {preset!r}: one of {', '.join(PRESETS)}")
     try:
         block = train_diffusion(data, out, preset=preset, run_dir=runs, steps=steps, batch_size=batch_size, lr=lr,
-                                latent_scale=latent_scale, min_snr_gamma=min_snr_gamma, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                latent_scale=latent_scale, min_snr_gamma=min_snr_gamma,
+                                band_direction=band_direction, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     emit(block, as_json, f"diffusion: {block['steps']} steps in {block['wall_s']} s, final loss {block['final_loss']}")

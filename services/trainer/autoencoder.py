@@ -112,6 +112,7 @@ def train_autoencoder(
     batch_size: int | None = None,
     lr: float | None = None,
     loss: str | None = None,
+    band_start: int | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -124,7 +125,8 @@ def train_autoencoder(
     ----------
     data_dir : grain folder of the training grains (one vertex count, template connectivity).
     model_dir : model directory to write; run_dir : checkpoints and log (default runs/<model name>).
-    epochs, batch_size, lr, loss : override the preset's (loss: one of LOSSES); max_minutes : stop after the epoch that ends past this many minutes of this call.
+    epochs, batch_size, lr, loss : override the preset's (loss: one of LOSSES); band_start : the radial
+    kind's (0: no fine band); max_minutes : stop after the epoch that ends past this many minutes of this call.
     threads : torch threads; seed : split, augmentation and shuffling; resume : continue a checkpoint.
 
     Returns
@@ -134,7 +136,8 @@ def train_autoencoder(
     set_threads(threads)
     cfg = get_preset(preset)["autoencoder"]
     if cfg.get("kind", "point") == "radial":
-        return _train_radial(data_dir, Path(model_dir), preset, seed, cfg.get("band_start"))
+        band = cfg.get("band_start") if band_start is None else (band_start or None)  # 0: no fine band
+        return _train_radial(data_dir, Path(model_dir), preset, seed, band)
     epochs = epochs or cfg["epochs"]
     batch_size = batch_size or cfg["batch_size"]
     lr = lr or cfg["lr"]

@@ -22,6 +22,7 @@ from services.trainer.common import EMA, load_checkpoint, model_version, save_ch
 CHECKPOINT = "diffusion_ckpt.pt"
 LATENT_MEAN = "latent_mean.npy"  # (784,) float32 per-channel mean of the training latents
 LATENT_STD = "latent_std.npy"  # (784,) float32 per-channel scale (latent_scale "channel")
+LATENT_CLIP = "latent_clip.npy"  # (2, 784) float32 per-channel min and max of the scaled training latents
 #: Per-channel scales below this fraction of the largest are raised to it ("channel" scaling).
 CHANNEL_FLOOR = 1e-3
 
@@ -35,20 +36,14 @@ def latent_scaling(z: np.ndarray, kind: str) -> tuple[np.ndarray, float | np.nda
     `channel`: one scale per channel, floored at CHANNEL_FLOOR of the largest. For the radial
     autoencoder, whose axes are orthonormal: a channel's error comes back scaled by its own spread,
     while one scalar would leave the size axis far above the others and mostly un-noised at t = T.
-    `sqrt`: half-way, the square root of the channel's spread times the median spread, so a channel's
-    scaled spread is sqrt(its spread / the median): the coarse axes stand above the fine ones.
     """
     mean = z.mean(axis=0).astype(np.float32)
     if kind == "scalar":
         return mean, float((z - mean).std())
-    std = z.std(axis=0)
-    floored = np.maximum(std, CHANNEL_FLOOR * std.max())
     if kind == "channel":
-        return mean, floored.astype(np.float32)
-    if kind == "sqrt":
-        typical = np.median(std[std > CHANNEL_FLOOR * std.max()])
-        return mean, np.sqrt(floored * typical).astype(np.float32)
-    raise ValueError(f"unknown latent_scale {kind!r} (scalar, channel or sqrt)")
+        std = z.std(axis=0)
+        return mean, np.maximum(std, CHANNEL_FLOOR * std.max()).astype(np.float32)
+    raise ValueError(f"unknown latent_scale {kind!r} (scalar or channel)")
 
 
 def modelled_channels(card: dict, drawn: slice | None, denoiser: dict) -> dict:
@@ -58,6 +53,15 @@ def modelled_channels(card: dict, drawn: slice | None, denoiser: dict) -> dict:
     if denoiser.get("kind") != "mlp" or block.get("kind") != "radial":
         return {}
     return {"channels": drawn.start if drawn is not None else block["rank"] + (block.get("band_start") is not None)}
+
+
+def training_d_range(data_dir: Path) -> list[float] | None:
+    """[min, max] of the training grains' D (mm) from the folder's manifest (None if it has no D)."""
+    from sandgen.data.folder import read_manifest
+
+    _, rows = read_manifest(data_dir)
+    d = [float(r["D"]) for r in rows if r.get("D") not in (None, "")]
+    return [min(d), max(d)] if d else None
 
 
 def learning_rate(base: float, step: int, steps: int, schedule: str) -> float:
@@ -79,6 +83,7 @@ def train_diffusion(
     lr: float | None = None,
     latent_scale: str | None = None,
     min_snr_gamma: float | None = None,
+    band_direction: str | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -92,8 +97,9 @@ def train_diffusion(
     ----------
     data_dir : the grain folder the autoencoder was trained on (its hash is checked).
     model_dir : model directory holding the trained autoencoder; run_dir : checkpoints (runs/<name>).
-    steps, batch_size, lr, latent_scale, min_snr_gamma : override the preset's (latent_scale: see
-    latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses); max_minutes : stop at the first checkpoint past this many minutes of this call.
+    steps, batch_size, lr, latent_scale, min_snr_gamma, band_direction : override the preset's
+    (latent_scale: see latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses;
+    band_direction: `drawn` or `diffused`, for a radial latent with a fine band); max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -116,7 +122,10 @@ def train_diffusion(
     if card.get("dataset_hash") != preprocess.dataset_hash(points):
         raise ValueError(f"{data_dir} is not the data set the autoencoder of {model_dir} was trained on")
     z = encode_grains(model_dir, points)
-    drawn = drawn_channels(card) if dcfg.get("band_direction") == "drawn" else None
+    band_direction = band_direction or dcfg.get("band_direction", "diffused")
+    if band_direction not in ("drawn", "diffused"):
+        raise ValueError(f"unknown band_direction {band_direction!r} (drawn or diffused)")
+    drawn = drawn_channels(card) if band_direction == "drawn" else None
     if drawn is not None:
         z[:, drawn] = 0.0  # the band's direction is drawn at sampling time, not diffused
     latent_scale = latent_scale or dcfg.get("latent_scale", "scalar")
@@ -126,6 +135,9 @@ def train_diffusion(
     if isinstance(latent_std, np.ndarray):
         np.save(model_dir / LATENT_STD, latent_std)
     x0_all = torch.from_numpy((z - latent_mean) / latent_std)
+    clip = dcfg.get("clip") == "training_range"
+    if clip:
+        np.save(model_dir / LATENT_CLIP, np.stack([x0_all.numpy().min(0), x0_all.numpy().max(0)]).astype(np.float32))
 
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
     torch.manual_seed(seed)
@@ -186,6 +198,7 @@ def train_diffusion(
     version = model_version(preset, card["dataset_hash"], [model_dir / "autoencoder.pt", model_dir / "denoiser.pt"])
     update_card(model_dir, version=version, preset=preset,
                 latent_mean=LATENT_MEAN, latent_std=LATENT_STD if isinstance(latent_std, np.ndarray) else latent_std,
+                latent_clip=LATENT_CLIP if clip else None, d_range_mm=training_d_range(data_dir),
                 denoiser=denoiser_cfg,
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)",
                            "band_direction": "drawn" if drawn is not None else "diffused"},

@@ -60,8 +60,6 @@ def test_channel_scales_are_floored_and_the_scalar_scale_is_one_number():
     mean, std = latent_scaling(z, "channel")
     assert std.shape == (5,) and std[0] == pytest.approx(z[:, 0].std(), rel=1e-6)
     assert std[3] == std[4] == pytest.approx(CHANNEL_FLOOR * std[0], rel=1e-6)
-    _, half = latent_scaling(z, "sqrt")  # sqrt(spread * median spread): median of 3, 1, 0.1 is 1
-    assert half[0] == pytest.approx(np.sqrt(std[0] * z[:, 1].std()), rel=1e-6) and half[0] < std[0]
     mean, scalar = latent_scaling(z, "scalar")
     assert isinstance(scalar, float) and scalar == pytest.approx(float((z - mean).std()))
     with pytest.raises(ValueError, match="latent_scale"):

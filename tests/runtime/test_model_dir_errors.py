@@ -16,7 +16,7 @@ from sandgen.runtime.sampler import ModelError, load_sampler
 from services.cli.main import app
 
 ROOT = Path(__file__).resolve().parents[2]
-ONNX_FILES = ("model.json", "latent_mean.npy", "denoiser.onnx", "decoder.onnx")
+ONNX_FILES = ("model.json", "latent_mean.npy", "latent_std.npy", "latent_clip.npy", "denoiser.onnx", "decoder.onnx")
 
 
 @pytest.fixture()
@@ -31,7 +31,7 @@ def model_copy(tmp_path) -> Path:
 
 def test_the_package_holds_the_repository_model_and_migrations(monkeypatch):
     monkeypatch.delenv("SANDGEN_MODEL_DIR", raising=False)
-    for name in ("model.json", "denoiser.onnx", "decoder.onnx", "latent_mean.npy", "node2vec.npy"):
+    for name in ("model.json", "denoiser.onnx", "decoder.onnx", "latent_mean.npy", "latent_std.npy", "latent_clip.npy"):
         assert (DEFAULT_MODEL_DIR / name).read_bytes() == (ROOT / "artifacts/models/f50-cpu" / name).read_bytes()
     assert sorted(p.name for p in (MIGRATIONS_DIR / "versions").glob("*.py")) == \
         sorted(p.name for p in (ROOT / "migrations/versions").glob("*.py"))

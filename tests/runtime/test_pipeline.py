@@ -34,6 +34,22 @@ def test_make_grains_meshes_and_measures(tiny_model_dir):
     assert np.allclose([g.metrics["D"] for g in grains], [g.metrics["D"] for g in again], rtol=1e-4)
 
 
+def test_grains_outside_the_kept_d_range_are_redrawn(tiny_model_dir):
+    sampler = load_sampler(tiny_model_dir, "onnx")
+    free = make_grains(sampler, 12, seed=3, steps=5)
+    d = np.sort([g.metrics["D"] for g in free])
+    lo, hi = float(d[2]), float(d[-3])  # the draw's own two smallest and two largest fall outside
+    sampler.card = {**sampler.card, "d_range_mm": [lo, hi], "sampling": {**sampler.card.get("sampling", {}), "keep_d_range": True}}
+    kept = make_grains(sampler, 12, seed=3, steps=5)
+    d_kept = np.array([g.metrics["D"] for g in kept])
+    assert ((d_kept >= lo) & (d_kept <= hi)).all()
+    inside = [i for i, g in enumerate(free) if lo <= g.metrics["D"] <= hi]
+    np.testing.assert_allclose(d_kept[inside], [free[i].metrics["D"] for i in inside])  # only the outsiders change
+    sampler.card["d_range_mm"] = [0.0, 1e-9]  # no grain can be that small
+    with pytest.raises(RuntimeError, match="outside the model's range"):
+        make_grains(sampler, 1, seed=3, steps=5)
+
+
 def test_generate_writes_a_grain_folder(tiny_model_dir, tmp_path):
     out = tmp_path / "gen"
     res = runner.invoke(app, ["generate", "--n", "6", "--seed", "2", "--steps", "4", "--sampler", "respaced",

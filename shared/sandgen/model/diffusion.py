@@ -104,7 +104,7 @@ class GaussianDiffusion:
         return self._at(self.sqrt_recip_alphas_cumprod, t, xt) * xt - self._at(self.sqrt_recipm1_alphas_cumprod, t, xt) * eps
 
     def p_mean_variance(self, eps: torch.Tensor, v: torch.Tensor, xt: torch.Tensor, t: torch.Tensor,
-                        clamp_variance: bool = False) -> dict:
+                        clamp_variance: bool = False, clip=None) -> dict:
         """The reverse step p(x_{t-1} | x_t) from the network outputs.
 
         Parameters
@@ -116,6 +116,7 @@ class GaussianDiffusion:
             constrained near t = 0, where the two bounds almost coincide in the T-step process, and
             a respaced process, whose bounds lie far apart there, would turn a stray v into a huge
             variance.
+        clip : (lo, hi) arrays: clamp the predicted x_0 to that box before the posterior mean (numpy).
 
         Returns
         -------
@@ -128,6 +129,8 @@ class GaussianDiffusion:
         frac = (v + 1.0) / 2.0
         log_variance = frac * max_log + (1.0 - frac) * min_log
         pred_x0 = self.predict_x0(xt, t, eps)
+        if clip is not None:
+            pred_x0 = np.clip(pred_x0, clip[0], clip[1])
         mean, _ = self.q_posterior(pred_x0, xt, t)
         return {"mean": mean, "log_variance": log_variance, "pred_x0": pred_x0}
 

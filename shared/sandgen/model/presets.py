@@ -22,9 +22,9 @@ PRESETS = {
     "cpu": {
         "autoencoder": {"kind": "radial", "band_start": 36},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
-        "diffusion": {"steps": 10_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
-                      "latent_scale": "channel", "band_direction": "drawn"},
-        "sampling": {"default_sampler": "ddim", "default_steps": 50},
+        "diffusion": {"steps": 5_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
+                      "latent_scale": "channel", "band_direction": "drawn", "min_snr_gamma": 5.0, "clip": "training_range"},
+        "sampling": {"default_sampler": "ddim", "default_steps": 250, "keep_d_range": True},
     },
     "tiny": {
         "autoencoder": {"epochs": 2, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},

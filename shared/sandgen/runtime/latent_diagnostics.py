@@ -53,7 +53,7 @@ def renoised(sampler, x0: np.ndarray, t_star: int, rng: np.random.Generator, bat
         x = x0[i : i + batch_size].astype(np.float32)
         t = np.full((len(x),), int(t_star), dtype=np.int64)
         xt = sampler.diffusion.q_sample(x, t, rng.standard_normal(x.shape).astype(np.float32))
-        out.append(ancestral(sampler.denoise, sampler.diffusion, x.shape, rng, start=(xt, t_star)))
+        out.append(ancestral(sampler.denoise, sampler.diffusion, x.shape, rng, start=(xt, t_star), clip=sampler.clip))
     return np.concatenate(out)
 
 

@@ -11,7 +11,7 @@ from tqdm.auto import tqdm
 
 from sandgen.runtime.sampler import Sampler, load_sampler
 
-MAX_TRIES = 5  # redraws of a grain whose meshing fails
+MAX_TRIES = 5  # redraws of a grain whose meshing fails (or whose D lies outside the model's kept range)
 
 
 @dataclass
@@ -29,6 +29,15 @@ class Grain:
     metrics: dict
     outcome: str
     sample_index: int
+
+
+def kept_d_range(card: dict) -> tuple[float, float] | None:
+    """The D range (mm) outside which a model's grains are redrawn: its training grains' range when
+    the card's sampling says `keep_d_range` (the generator's support is the sizes it was trained on)."""
+    if not (card.get("sampling") or {}).get("keep_d_range") or "d_range_mm" not in card:
+        return None
+    lo, hi = card["d_range_mm"]
+    return float(lo), float(hi)
 
 
 def _redraw_seed(seed: int, index: int, attempt: int) -> int:
@@ -79,7 +88,8 @@ def make_grains(
     progress: bool = False,
     timings: dict | None = None,
 ) -> list[Grain]:
-    """Sample n grains, mesh and measure each; a grain whose meshing fails is redrawn.
+    """Sample n grains, mesh and measure each; a grain whose meshing fails, or whose D lies outside the
+    model's kept range (kept_d_range), is redrawn.
 
     Parameters
     ----------
@@ -101,18 +111,21 @@ def make_grains(
     template_faces = template_faces_for(sampler.card)
     points = _sample_points(sampler, n, seed, steps, sampler_name, batch_size, progress, timings)
     grains = []
+    d_range = kept_d_range(sampler.card)
     for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
         pts = points[i]
         for attempt in range(MAX_TRIES + 1):
             with _timed(timings, "mesh"):
                 mesh = mesh_points(pts, template_faces)
             if mesh.outcome != "failed":
-                break
+                with _timed(timings, "measure"):
+                    metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
+                if d_range is None or d_range[0] <= metrics["D"] <= d_range[1]:
+                    break
             if attempt == MAX_TRIES:
-                raise RuntimeError(f"grain {i} of seed {seed}: meshing failed {MAX_TRIES + 1} times")
+                raise RuntimeError(f"grain {i} of seed {seed}: meshing failed or D outside the model's range "
+                                   f"{MAX_TRIES + 1} times")
             pts = _sample_points(sampler, 1, _redraw_seed(seed, i, attempt), steps, sampler_name, batch_size,
                                  False, timings)[0]
-        with _timed(timings, "measure"):
-            metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
         grains.append(Grain(pts, mesh.vertices, mesh.faces, metrics, mesh.outcome, i))
     return grains

@@ -51,6 +51,8 @@ def read_model_card(model_dir: Path, backend: str) -> dict:
     files = [str(card["latent_mean"]), *BACKEND_FILES[backend]]
     if isinstance(card["latent_std"], str):
         files.append(card["latent_std"])
+    if card.get("latent_clip"):
+        files.append(card["latent_clip"])
     if backend == "torch" and autoencoder_kind(card) == "point":
         files.append("node2vec.npy")
     absent = [f for f in files if not (model_dir / f).is_file()]
@@ -147,6 +149,8 @@ class Sampler:
         self.latent_mean = _load_npy(self.model_dir / self.card["latent_mean"]).astype(np.float32)
         std = self.card["latent_std"]  # one scale, or a file of one per channel
         self.latent_std = _load_npy(self.model_dir / std).astype(np.float32) if isinstance(std, str) else np.float32(std)
+        box = self.card.get("latent_clip")  # the training latents' range per channel, scaled
+        self.clip = tuple(_load_npy(self.model_dir / box).astype(np.float32)) if box else None
         drawn = self.card["diffusion"].get("band_direction") == "drawn"
         self.drawn = drawn_channels(self.card) if drawn else None
         make = _onnx_backend if backend == "onnx" else _torch_backend
@@ -164,7 +168,7 @@ class Sampler:
         with tqdm(total=n, desc="grains", unit="grain", disable=not progress) as bar:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
-                x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps)
+                x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps, clip=self.clip)
                 z = x0 * self.latent_std + self.latent_mean
                 if self.drawn is not None:  # an isotropic direction for the fine band (its length is ignored)
                     z[:, self.drawn] = rng.standard_normal((b, self.drawn.stop - self.drawn.start)).astype(np.float32)
