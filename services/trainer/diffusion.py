@@ -84,6 +84,7 @@ def train_diffusion(
     latent_scale: str | None = None,
     min_snr_gamma: float | None = None,
     band_direction: str | None = None,
+    denoiser_channels: int | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -99,7 +100,8 @@ def train_diffusion(
     model_dir : model directory holding the trained autoencoder; run_dir : checkpoints (runs/<name>).
     steps, batch_size, lr, latent_scale, min_snr_gamma, band_direction : override the preset's
     (latent_scale: see latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses;
-    band_direction: `drawn` or `diffused`, for a radial latent with a fine band); max_minutes : stop at the first checkpoint past this many minutes of this call.
+    band_direction: `drawn` or `diffused`, for a radial latent with a fine band; min_snr_gamma 0: none);
+    denoiser_channels : the channels an MLP denoiser reads (default: the modelled ones); max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -129,7 +131,7 @@ def train_diffusion(
     if drawn is not None:
         z[:, drawn] = 0.0  # the band's direction is drawn at sampling time, not diffused
     latent_scale = latent_scale or dcfg.get("latent_scale", "scalar")
-    min_snr_gamma = min_snr_gamma or dcfg.get("min_snr_gamma")
+    min_snr_gamma = dcfg.get("min_snr_gamma") if min_snr_gamma is None else (min_snr_gamma or None)  # 0: off
     latent_mean, latent_std = latent_scaling(z, latent_scale)
     np.save(model_dir / LATENT_MEAN, latent_mean)
     if isinstance(latent_std, np.ndarray):
@@ -142,6 +144,8 @@ def train_diffusion(
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
     torch.manual_seed(seed)
     denoiser_cfg = {**cfg["denoiser"], **modelled_channels(card, drawn, cfg["denoiser"])}
+    if denoiser_channels is not None and denoiser_cfg.get("kind") == "mlp":
+        denoiser_cfg["channels"] = denoiser_channels
     net = build_denoiser(denoiser_cfg)
     opt = torch.optim.Adam(net.parameters(), lr=lr)
     ema = EMA(net, dcfg["ema"])
