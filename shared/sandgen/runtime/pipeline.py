@@ -34,7 +34,7 @@ class Grain:
 def kept_d_range(card: dict) -> tuple[float, float] | None:
     """The D range (mm) outside which a model's grains are redrawn: its training grains' range when
     the card's sampling says `keep_d_range` (the generator's support is the sizes it was trained on)."""
-    if not (card.get("sampling") or {}).get("keep_d_range") or "d_range_mm" not in card:
+    if not (card.get("sampling") or {}).get("keep_d_range") or not card.get("d_range_mm"):
         return None
     lo, hi = card["d_range_mm"]
     return float(lo), float(hi)

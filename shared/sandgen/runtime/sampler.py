@@ -20,8 +20,8 @@ from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
 
 BACKENDS = ("onnx", "torch")
-#: Files each backend reads besides model.json and the card's latent_mean (and latent_std when it names
-#: a file); the torch backend of a `point` autoencoder also reads node2vec.npy.
+#: Files each backend reads besides model.json and the card's latent_mean (and its latent_std and
+#: latent_clip when they name files); the torch backend of a `point` autoencoder also reads node2vec.npy.
 BACKEND_FILES = {"onnx": ("denoiser.onnx", "decoder.onnx"), "torch": ("autoencoder.pt", "denoiser.pt")}
 CARD_KEYS = ("scale_mm", "latent_mean", "latent_std", "denoiser", "n_points", "diffusion")
 
