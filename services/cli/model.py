@@ -61,6 +61,7 @@ def train_diffusion_cmd(
     min_snr_gamma: Optional[float] = typer.Option(None, help="Weight the noise loss by min(SNR, gamma) / SNR (0: unweighted)."),
     band_direction: Optional[str] = typer.Option(None, help="Radial fine band's direction: drawn at sampling time or diffused."),
     denoiser_channels: Optional[int] = typer.Option(None, help="Latent channels the MLP denoiser reads (default: the modelled ones)."),
+    weights: Optional[str] = typer.Option(None, help="Weights written to denoiser.pt: ema or raw (the last step's)."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -78,7 +79,8 @@ def train_diffusion_cmd(
     try:
         block = train_diffusion(data, out, preset=preset, run_dir=runs, steps=steps, batch_size=batch_size, lr=lr,
                                 latent_scale=latent_scale, min_snr_gamma=min_snr_gamma,
-                                band_direction=band_direction, denoiser_channels=denoiser_channels, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                band_direction=band_direction, denoiser_channels=denoiser_channels,
+                                weights=weights, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     emit(block, as_json, f"diffusion: {block['steps']} steps in {block['wall_s']} s, final loss {block['final_loss']}")

@@ -85,6 +85,7 @@ def train_diffusion(
     min_snr_gamma: float | None = None,
     band_direction: str | None = None,
     denoiser_channels: int | None = None,
+    weights: str | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -92,7 +93,8 @@ def train_diffusion(
     checkpoint_every: int = 250,
     progress: bool = True,
 ) -> dict:
-    """Train the denoiser on the latents of the original (unaugmented) grains; write denoiser.pt (EMA).
+    """Train the denoiser on the latents of the original (unaugmented) grains; write denoiser.pt (the
+    EMA weights, or the raw ones where the preset's `weights` says `raw`).
 
     Parameters
     ----------
@@ -101,7 +103,8 @@ def train_diffusion(
     steps, batch_size, lr, latent_scale, min_snr_gamma, band_direction : override the preset's
     (latent_scale: see latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses;
     band_direction: `drawn` or `diffused`, for a radial latent with a fine band; min_snr_gamma 0: none);
-    denoiser_channels : the channels an MLP denoiser reads (default: the modelled ones); max_minutes : stop at the first checkpoint past this many minutes of this call.
+    denoiser_channels : the channels an MLP denoiser reads (default: the modelled ones); weights : `ema`
+    or `raw`, the weights written to denoiser.pt; max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -116,6 +119,9 @@ def train_diffusion(
     lr = lr or dcfg["lr"]
     schedule = dcfg.get("lr_schedule", "constant")
     learning_rate(lr, 0, steps, schedule)  # an unknown schedule fails before any work
+    weights = weights or dcfg.get("weights", "ema")  # denoiser.pt: the EMA of the weights, or the last step's raw ones
+    if weights not in ("ema", "raw"):
+        raise ValueError(f"unknown weights {weights!r} (ema or raw)")
     model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
     card = read_card(model_dir)
     if "n_points" not in card:
@@ -193,10 +199,11 @@ def train_diffusion(
     bar.close()
     wall = time.perf_counter() - started
 
-    ema.copy_to(net)
+    if weights == "ema":
+        ema.copy_to(net)
     save_weights(net, model_dir / "denoiser.pt", half=True)
     block = {"steps": step, "batch_size": batch_size, "lr": lr, "lr_schedule": schedule, "latent_scale": latent_scale,
-             "min_snr_gamma": min_snr_gamma, "ema": dcfg["ema"], "wall_s": round(wall, 1),
+             "min_snr_gamma": min_snr_gamma, "ema": dcfg["ema"], "weights": weights, "wall_s": round(wall, 1),
              "threads": threads, "grains": len(points), "parameters": n_parameters(net),
              "final_loss": history[-1]["loss"] if history else None, "final_mse": history[-1]["mse"] if history else None}
     version = model_version(preset, card["dataset_hash"], [model_dir / "autoencoder.pt", model_dir / "denoiser.pt"])

@@ -124,3 +124,18 @@ def test_a_per_vertex_loss_makes_a_template_ordered_decoder(grain_folder, tiny_m
     assert reconstruction_loss(a, b, "vertex").tolist() == [3.0, 3.0]
     with pytest.raises(ValueError, match="unknown autoencoder loss"):
         train_autoencoder(grain_folder, model_dir, preset="tiny", epochs=1, loss="l1", progress=False)
+
+
+def test_diffusion_writes_the_ema_or_the_raw_weights(grain_folder, tiny_model_dir, tmp_path):
+    model_dir, run_dir = tmp_path / "model", tmp_path / "runs"
+    shutil.copytree(tiny_model_dir, model_dir)
+    block = train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=run_dir, steps=3, weights="raw",
+                            checkpoint_every=3, progress=False)
+    ckpt = torch.load(run_dir / DIFF_CKPT, weights_only=False)
+    saved = torch.load(model_dir / "denoiser.pt", weights_only=True)
+    assert block["weights"] == "raw"
+    assert all(torch.equal(saved[k], v.half()) for k, v in ckpt["model"].items() if v.is_floating_point())
+    assert not all(torch.equal(saved[k], v.half()) for k, v in ckpt["ema"].items() if v.is_floating_point())
+    with pytest.raises(ValueError, match="unknown weights"):
+        train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=tmp_path / "r2", steps=1, weights="best",
+                        progress=False)
