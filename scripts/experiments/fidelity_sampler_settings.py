@@ -49,16 +49,9 @@ def main() -> None:
         name, steps = setting.split(":")
         grains = make_grains(sampler, args.n, args.seed, steps=int(steps), sampler_name=name)
         checks = fidelity.sample_checks([g.metrics for g in grains], ref.manifest, chance)
-        out[setting] = {"passed": checks["passed"], "failing": checks["failing"],
-                        "ks": {k: v["statistic"] for k, v in checks["ks"].items()},
-                        "size_gap": {k: v["gap"] for k, v in checks["size"].items()},
-                        "out_of_range": checks["out_of_range"]["count"]}
+        out[setting] = fidelity.check_summary(checks)
         if not args.json:
-            r = out[setting]
-            print(f"{setting} {'pass' if r['passed'] else 'fail'} KS "
-                  + " ".join(f"{k} {v:.3f}" for k, v in r["ks"].items())
-                  + " | " + " ".join(f"{k} {100 * v:+.1f}" for k, v in r["size_gap"].items())
-                  + f" | out of range {r['out_of_range']}", flush=True)
+            print(fidelity.summary_line(setting, out[setting]), flush=True)
     if args.json:
         print(json.dumps({"model": args.model, "seed": args.seed, "n": args.n, "settings": out}, indent=2))
 

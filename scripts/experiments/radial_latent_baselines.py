@@ -71,16 +71,9 @@ def main() -> None:
     out = {}
     for name, coeff in runs.items():
         checks = measure(coeff)
-        out[name] = {"passed": checks["passed"], "failing": checks["failing"],
-                     "ks": {key: v["statistic"] for key, v in checks["ks"].items()},
-                     "size_gap": {key: v["gap"] for key, v in checks["size"].items()},
-                     "out_of_range": checks["out_of_range"]["count"]}
+        out[name] = fidelity.check_summary(checks)
         if not args.json:
-            r = out[name]
-            print(f"{name:10s} {'pass' if r['passed'] else 'fail'} KS "
-                  + " ".join(f"{key} {v:.3f}" for key, v in r["ks"].items())
-                  + " | " + " ".join(f"{key} {100 * v:+.1f}" for key, v in r["size_gap"].items())
-                  + f" | out of range {r['out_of_range']}", flush=True)
+            print(fidelity.summary_line(f"{name:10s}", out[name]), flush=True)
     if args.json:
         print(json.dumps({"rank": k, "seed": args.seed, "n": n, "runs": out}, indent=2))
 

@@ -9,11 +9,13 @@ from typer.testing import CliRunner
 
 from sandgen.model.chance import chance_gaps
 from sandgen.model.fidelity import (
+    check_summary,
     decoder_checks,
     ks_critical,
     legacy_validation_grains,
     markdown_table,
     sample_checks,
+    summary_line,
 )
 from services.cli.main import app
 
@@ -40,6 +42,11 @@ def test_a_set_from_the_reference_law_passes_and_a_narrow_one_fails():
     bad = sample_checks(_rows(narrow, 3), _rows(ref_d, 2), chance)
     assert not bad["passed"] and "std" in bad["failing"]
     assert bad["ks"]["C"]["passed"] and bad["ks"]["C"]["bound"] == pytest.approx(ks_critical(800, 800))
+    brief = check_summary(bad)
+    assert brief["failing"] == bad["failing"] and brief["size_gap"]["std"] == bad["size"]["std"]["gap"]
+    assert brief["ks"]["D"] == bad["ks"]["D"]["statistic"] and brief["out_of_range"] == bad["out_of_range"]["count"]
+    line = summary_line("narrow", brief)
+    assert line.startswith("narrow fail KS D ") and f"std {100 * brief['size_gap']['std']:+.1f}" in line
 
 
 def test_decoder_checks_catch_a_small_and_a_bulky_decoder():

@@ -82,6 +82,22 @@ def sample_checks(gen_rows: list[dict], ref_rows: list[dict], chance: dict) -> d
             "out_of_range": out_of_range, "passed": not failing, "failing": failing}
 
 
+def check_summary(checks: dict) -> dict:
+    """sample_checks in brief: passed, failing, each KS statistic, each size gap, the out-of-range count."""
+    return {"passed": checks["passed"], "failing": checks["failing"],
+            "ks": {k: v["statistic"] for k, v in checks["ks"].items()},
+            "size_gap": {k: v["gap"] for k, v in checks["size"].items()},
+            "out_of_range": checks["out_of_range"]["count"]}
+
+
+def summary_line(label: str, summary: dict) -> str:
+    """One line of a check_summary: pass or fail, the KS statistics, the size gaps in %, out of range."""
+    return (f"{label} {'pass' if summary['passed'] else 'fail'} KS "
+            + " ".join(f"{k} {v:.3f}" for k, v in summary["ks"].items())
+            + " | " + " ".join(f"{k} {100 * v:+.1f}" for k, v in summary["size_gap"].items())
+            + f" | out of range {summary['out_of_range']}")
+
+
 def decoder_checks(true_rows: list[dict], reconstructed_rows: list[dict]) -> dict:
     """How the decoder's reconstructions of held-out grains compare with the grains, row by row.
 
