@@ -13,6 +13,8 @@ from tqdm.auto import tqdm
 from sandgen.data import preprocess
 from sandgen.data.folder import load_points
 from sandgen.model.card import drawn_channels, read_card, save_weights, update_card
+from sandgen.model.condition import (DESCRIPTORS, FEATURES, N_GROUPS, ConditionSpace, descriptor_values,
+                                     feature_mask, features)
 from sandgen.model.denoisers import build_denoiser, n_parameters
 from sandgen.model.encoding import encode_grains
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
@@ -23,6 +25,7 @@ CHECKPOINT = "diffusion_ckpt.pt"
 LATENT_MEAN = "latent_mean.npy"  # (784,) float32 per-channel mean of the training latents
 LATENT_STD = "latent_std.npy"  # (784,) float32 per-channel scale (latent_scale "channel")
 LATENT_CLIP = "latent_clip.npy"  # (2, 784) float32 per-channel min and max of the scaled training latents
+CONDITION_REFERENCE = "condition_reference.npy"  # (N, 5) float64 raw descriptors of the training grains
 #: Per-channel scales below this fraction of the largest are raised to it ("channel" scaling).
 CHANNEL_FLOOR = 1e-3
 
@@ -53,6 +56,33 @@ def modelled_channels(card: dict, drawn: slice | None, denoiser: dict) -> dict:
     if denoiser.get("kind") != "mlp" or block.get("kind") != "radial":
         return {}
     return {"channels": drawn.start if drawn is not None else block["rank"] + (block.get("band_start") is not None)}
+
+
+def training_conditions(data_dir: Path) -> tuple[ConditionSpace, np.ndarray]:
+    """The condition space of the training grains and their features (N, 7), normalised: their measured
+    D, C, F, E and convexity from the folder's manifest, their orientation tensors from their meshes
+    (in the order load_points reads the grains)."""
+    from sandgen.data.folder import read_grain_folder
+    from sandgen.geometry.metrics import orientation_tensor
+
+    folder = read_grain_folder(data_dir)
+    lacking = [k for k in DESCRIPTORS if any(r.get(k) in (None, "") for r in folder.manifest)]
+    if lacking:
+        raise ValueError(f"{data_dir}'s manifest lacks {', '.join(lacking)} for some grains: a conditional "
+                         "denoiser needs every training grain measured (re-measure the folder)")
+    values = descriptor_values(folder.manifest)
+    tensors = np.stack([orientation_tensor(v, f) for v, f in folder.meshes])
+    space = ConditionSpace.fit(values, tensors)
+    return space, space.normalise(features(values, tensors))
+
+
+def condition_masks(rng: np.random.Generator, batch: int, drop_each: float, drop_all: float) -> np.ndarray:
+    """(batch, 7) float32 training masks of the features: each group of descriptors (size, shape,
+    convexity) dropped with probability drop_each, and all at once with probability drop_all
+    (classifier-free guidance's unconditional rows)."""
+    keep = rng.random((batch, N_GROUPS)) >= drop_each
+    keep &= (rng.random(batch) >= drop_all)[:, None]
+    return feature_mask(keep)
 
 
 def training_d_range(data_dir: Path) -> list[float] | None:
@@ -86,6 +116,9 @@ def train_diffusion(
     band_direction: str | None = None,
     denoiser_channels: int | None = None,
     weights: str | None = None,
+    conditional: bool | None = None,
+    drop_each: float | None = None,
+    drop_all: float | None = None,
     max_minutes: float | None = None,
     threads: int = 1,
     seed: int = 0,
@@ -104,7 +137,8 @@ def train_diffusion(
     (latent_scale: see latent_scaling; min_snr_gamma: GaussianDiffusion.training_losses;
     band_direction: `drawn` or `diffused`, for a radial latent with a fine band; min_snr_gamma 0: none);
     denoiser_channels : the channels an MLP denoiser reads (default: the modelled ones); weights : `ema`
-    or `raw`, the weights written to denoiser.pt; max_minutes : stop at the first checkpoint past this many minutes of this call.
+    or `raw`, the weights written to denoiser.pt; conditional : train with the preset's condition (None:
+    as the preset says; False: unconditional); drop_each, drop_all : override its drop rates; max_minutes : stop at the first checkpoint past this many minutes of this call.
     threads, seed, resume, checkpoint_every : run settings.
 
     Returns
@@ -147,9 +181,22 @@ def train_diffusion(
     if clip:
         np.save(model_dir / LATENT_CLIP, np.stack([x0_all.numpy().min(0), x0_all.numpy().max(0)]).astype(np.float32))
 
+    condition = dcfg.get("condition") if conditional is not False else None  # drop rates, default guidance
+    if conditional and not condition:
+        raise ValueError(f"preset {preset!r} has no condition settings")
+    if condition:
+        condition |= {k: v for k, v in (("drop_each", drop_each), ("drop_all", drop_all)) if v is not None}
+        if not all(0.0 <= condition[k] < 1.0 for k in ("drop_each", "drop_all")):
+            raise ValueError("drop rates must lie in [0, 1)")
+        space, cond_all = training_conditions(data_dir)
+        np.save(model_dir / CONDITION_REFERENCE, space.reference)
+        cond_all = torch.from_numpy(cond_all)
+
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
     torch.manual_seed(seed)
     denoiser_cfg = {**cfg["denoiser"], **modelled_channels(card, drawn, cfg["denoiser"])}
+    if condition:
+        denoiser_cfg["condition"] = len(FEATURES)
     if denoiser_channels is not None and denoiser_cfg.get("kind") == "mlp":
         denoiser_cfg["channels"] = denoiser_channels
     net = build_denoiser(denoiser_cfg)
@@ -173,7 +220,12 @@ def train_diffusion(
         idx = torch.from_numpy(rng.integers(0, len(x0_all), batch_size))
         t = torch.from_numpy(rng.integers(0, diffusion.num_timesteps, batch_size))
         noise = torch.from_numpy(rng.standard_normal((batch_size, x0_all.shape[1])).astype(np.float32))
-        losses = diffusion.training_losses(net, x0_all[idx], t, noise, min_snr_gamma=min_snr_gamma)
+        kwargs = None
+        if condition:
+            mask = condition_masks(rng, batch_size, condition["drop_each"], condition["drop_all"])
+            kwargs = {"cond": cond_all[idx], "mask": torch.from_numpy(mask)}
+        losses = diffusion.training_losses(net, x0_all[idx], t, noise, min_snr_gamma=min_snr_gamma,
+                                           model_kwargs=kwargs)
         loss = losses["loss"].mean()
         for group in opt.param_groups:
             group["lr"] = learning_rate(lr, step, steps, schedule)
@@ -214,5 +266,9 @@ def train_diffusion(
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)",
                            "band_direction": "drawn" if drawn is not None else "diffused"},
                 training={"data": str(data_dir), "diffusion": block},
+                condition=({"descriptors": list(DESCRIPTORS), "features": list(FEATURES), "mean": space.mean.tolist(), "std": space.std.tolist(),
+                            "reference": CONDITION_REFERENCE, "drop_each": condition["drop_each"],
+                            "drop_all": condition["drop_all"], "guidance": condition["guidance"]}
+                           if condition else None),
                 **({} if "sampling" in card else {"sampling": cfg["sampling"]}))
     return block

@@ -48,7 +48,8 @@ def export_model(model_dir: Path) -> dict:
     """Write decoder.onnx and denoiser.onnx for a trained model directory.
 
     decoder.onnx: latent (B, 784) float32 -> points (B, n, 3) model units.
-    denoiser.onnx: x (B, 784) float32, t (B,) int64 -> eps (B, 784), v (B, 784).
+    denoiser.onnx: x (B, 784) float32, t (B,) int64[, cond (B, K) float32, mask (B, K) float32] -> eps
+    (B, 784), v (B, 784); a conditional denoiser (card `condition`) has the two condition inputs.
 
     Returns
     -------
@@ -66,9 +67,13 @@ def export_model(model_dir: Path) -> dict:
         torch.onnx.export(decoder, (torch.zeros(2, LATENT_DIM),), str(dec_path), dynamo=False, opset_version=OPSET,
                           input_names=["latent"], output_names=["points"],
                           dynamic_axes={"latent": {0: "batch"}, "points": {0: "batch"}})
-        torch.onnx.export(denoiser, (torch.zeros(2, LATENT_DIM), torch.zeros(2, dtype=torch.int64)), str(den_path),
-                          dynamo=False, opset_version=OPSET, input_names=["x", "t"], output_names=["eps", "v"],
-                          dynamic_axes={"x": {0: "batch"}, "t": {0: "batch"}, "eps": {0: "batch"}, "v": {0: "batch"}})
+        inputs, names = (torch.zeros(2, LATENT_DIM), torch.zeros(2, dtype=torch.int64)), ["x", "t"]
+        k = int(card["denoiser"].get("condition") or 0)
+        if k:
+            inputs, names = (*inputs, torch.zeros(2, k), torch.ones(2, k)), [*names, "cond", "mask"]
+        torch.onnx.export(denoiser, inputs, str(den_path), dynamo=False, opset_version=OPSET, input_names=names,
+                          output_names=["eps", "v"],
+                          dynamic_axes={**{n: {0: "batch"} for n in names}, "eps": {0: "batch"}, "v": {0: "batch"}})
     halve_initializers(den_path)
     update_card(model_dir, onnx={"opset": OPSET, "decoder": dec_path.name, "denoiser": den_path.name})
     return {"decoder": str(dec_path), "denoiser": str(den_path), "opset": OPSET}

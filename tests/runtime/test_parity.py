@@ -6,6 +6,7 @@ import onnxruntime as ort
 import pytest
 import torch
 
+from sandgen.model.condition import FEATURES
 from sandgen.runtime import load_sampler
 
 
@@ -19,9 +20,13 @@ def test_denoiser_and_decoder_agree(backends):
     rng = np.random.default_rng(0)
     x = rng.standard_normal((7, 784)).astype(np.float32)
     t = rng.integers(0, 1000, 7)
-    for a, b in zip(onnx_s.denoise(x, t), torch_s.denoise(x, t)):
-        assert a.shape == (7, 784) and a.dtype == b.dtype == np.float32
-        assert float(np.abs(a - b).max()) < 1e-4
+    k = len(FEATURES)
+    cond = rng.standard_normal((7, k)).astype(np.float32)
+    mask = (rng.random((7, k)) < 0.5).astype(np.float32)
+    for args in ((x, t), (x, t, cond, mask)):
+        for a, b in zip(onnx_s.denoise(*args), torch_s.denoise(*args)):
+            assert a.shape == (7, 784) and a.dtype == b.dtype == np.float32
+            assert float(np.abs(a - b).max()) < 1e-4
     z = np.abs(rng.standard_normal((5, 784))).astype(np.float32)
     pa, pb = onnx_s.decode(z), torch_s.decode(z)
     assert pa.shape == (5, 600, 3)
@@ -42,7 +47,9 @@ def test_same_seed_same_grains_whatever_the_backend(backends, sampler):
 
 def test_onnx_files_have_opset_17_and_a_dynamic_batch(tiny_model_dir):
     for name, feeds in (("decoder.onnx", lambda b: {"latent": np.zeros((b, 784), np.float32)}),
-                        ("denoiser.onnx", lambda b: {"x": np.zeros((b, 784), np.float32), "t": np.zeros(b, np.int64)})):
+                        ("denoiser.onnx", lambda b: {"x": np.zeros((b, 784), np.float32), "t": np.zeros(b, np.int64),
+                                                     "cond": np.zeros((b, len(FEATURES)), np.float32),
+                                                     "mask": np.ones((b, len(FEATURES)), np.float32)})):
         model = onnx.load(str(tiny_model_dir / name))
         assert max(o.version for o in model.opset_import if o.domain in ("", "ai.onnx")) >= 17
         sess = ort.InferenceSession(str(tiny_model_dir / name), providers=["CPUExecutionProvider"])

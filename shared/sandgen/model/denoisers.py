@@ -1,7 +1,10 @@
 """Denoising networks over the flat 784 latent: the paper's U-Net and a residual MLP.
 
-Both map (x (B, 784), t (B,) int64) -> (eps (B, 784), v (B, 784)) and know nothing about the
-diffusion process. `build_denoiser(config)` makes one from its config dict (stored in model.json).
+Both map (x (B, 784), t (B,) int64[, cond (B, K), mask (B, K)]) -> (eps (B, 784), v (B, 784)) and
+know nothing about the diffusion process. A denoiser built with `condition` = K > 0 takes a condition
+(sandgen.model.condition: K normalised target descriptors and the mask of the given ones), embedded and
+added to the time embedding; no condition, or an empty mask, is the unconditional model.
+`build_denoiser(config)` makes one from its config dict (stored in model.json).
 """
 
 from __future__ import annotations
@@ -22,6 +25,29 @@ def timestep_features(t: torch.Tensor, dim: int, max_period: float = 10000.0) ->
     freqs = torch.exp(-math.log(max_period) * torch.arange(half, dtype=torch.float32, device=t.device) / half)
     args = t.to(torch.float32)[:, None] * freqs[None]
     return torch.cat([torch.cos(args), torch.sin(args)], dim=1)
+
+
+class ConditionEmbedding(nn.Module):
+    """(cond (B, K), mask (B, K)) -> (B, dim): the given descriptors (zero where not given) beside the
+    mask, two dense layers; the last starts at zero, so training starts from the unconditional model."""
+
+    def __init__(self, k: int, dim: int):
+        super().__init__()
+        self.k = k
+        self.mlp = nn.Sequential(nn.Linear(2 * k, dim), nn.SiLU(), nn.Linear(dim, dim))
+        nn.init.zeros_(self.mlp[-1].weight)
+        nn.init.zeros_(self.mlp[-1].bias)
+
+    def forward(self, cond: torch.Tensor | None, mask: torch.Tensor | None, batch: int) -> torch.Tensor:
+        if cond is None or mask is None:
+            cond = mask = torch.zeros(batch, self.k)
+        return self.mlp(torch.cat([cond * mask, mask], dim=1))
+
+
+def embed(time: "TimeEmbedding", condition: ConditionEmbedding | None, t, cond, mask) -> torch.Tensor:
+    """The time embedding plus, for a conditional denoiser, the condition's: (B, time_dim)."""
+    emb = time(t)
+    return emb if condition is None else emb + condition(cond, mask, len(t))
 
 
 class TimeEmbedding(nn.Module):
@@ -80,13 +106,16 @@ class UNet(nn.Module):
     Parameters
     ----------
     base : base channels (paper 32); mults : channel multipliers per stage (paper [1, 2, 4, 8]);
-    attention : resolutions with one attention head (paper [32, 16, 8]); time_dim : 128.
+    attention : resolutions with one attention head (paper [32, 16, 8]); time_dim : 128;
+    condition : descriptors of the condition (0: unconditional).
     One residual block per stage on the way down, two (one per skip) on the way up.
     """
 
-    def __init__(self, base: int = 32, mults=(1, 2, 4, 8), attention=(32, 16, 8), time_dim: int = 128):
+    def __init__(self, base: int = 32, mults=(1, 2, 4, 8), attention=(32, 16, 8), time_dim: int = 128,
+                 condition: int = 0):
         super().__init__()
         self.time = TimeEmbedding(time_dim)
+        self.condition = ConditionEmbedding(condition, time_dim) if condition else None
         self.inp = nn.Conv2d(1, base, 3, padding=1)
         self.down = nn.ModuleList()
         chans, ch, res = [base], base, PADDED
@@ -114,12 +143,13 @@ class UNet(nn.Module):
         self.out = nn.Sequential(_norm(ch), nn.SiLU(), nn.Conv2d(ch, 2, 3, padding=1))
         self._skips_left = chans  # must be empty: every skip consumed
 
-    def forward(self, x: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(B, 784), (B,) -> eps (B, 784), v (B, 784)."""
+    def forward(self, x: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None,
+                mask: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, 784), (B,)[, (B, K), (B, K)] -> eps (B, 784), v (B, 784)."""
         b = len(x)
         pad = (PADDED - SIDE) // 2
         h = F.pad(x.reshape(b, 1, SIDE, SIDE), (pad, pad, pad, pad))
-        emb = self.time(t)
+        emb = embed(self.time, self.condition, t, cond, mask)
         h = self.inp(h)
         skips = [h]
         for layer in self.down:
@@ -164,19 +194,23 @@ class VectorDenoiser(nn.Module):
 
     Parameters
     ----------
-    dim : latent size (784); hidden : width; blocks : residual blocks; time_dim : 128; channels : see above.
+    dim : latent size (784); hidden : width; blocks : residual blocks; time_dim : 128; channels : see above;
+    condition : descriptors of the condition (0: unconditional). The condition (the given values and the
+    mask) also enters the input layer beside the latent: through the time embedding alone it moved the
+    noise estimate too little to steer the grains (docs/experiments.md).
     """
 
     def __init__(self, dim: int = SIDE * SIDE, hidden: int = 640, blocks: int = 3, time_dim: int = 128,
-                 channels: int | None = None):
+                 channels: int | None = None, condition: int = 0):
         super().__init__()
         self.dim = dim
         self.channels = dim if channels is None else channels
         if not 0 < self.channels <= dim:
             raise ValueError(f"channels must lie in 1..{dim}, got {channels}")
         self.time = TimeEmbedding(time_dim)
+        self.condition = ConditionEmbedding(condition, time_dim) if condition else None
         self.time_act = nn.SiLU()
-        self.inp = nn.Linear(self.channels, hidden)
+        self.inp = nn.Linear(self.channels + 2 * condition, hidden)
         self.blocks = nn.ModuleList([MLPBlock(hidden, time_dim) for _ in range(blocks)])
         self.out = nn.Sequential(nn.LayerNorm(hidden), nn.SiLU(), nn.Linear(hidden, 2 * self.channels))
         self.gain = nn.Linear(time_dim, dim)
@@ -184,11 +218,17 @@ class VectorDenoiser(nn.Module):
             nn.init.zeros_(layer.weight)
             nn.init.zeros_(layer.bias)
 
-    def forward(self, x: torch.Tensor, t: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(B, 784), (B,) -> eps (B, 784), v (B, 784)."""
+    def forward(self, x: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None,
+                mask: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, 784), (B,)[, (B, K), (B, K)] -> eps (B, 784), v (B, 784)."""
         c = self.channels
-        emb = self.time_act(self.time(t))
-        h = self.inp(x[:, :c])
+        emb = self.time_act(embed(self.time, self.condition, t, cond, mask))
+        inputs = x[:, :c]
+        if self.condition is not None:
+            if cond is None or mask is None:
+                cond = mask = torch.zeros(len(x), self.condition.k)
+            inputs = torch.cat([inputs, cond * mask, mask], dim=1)
+        h = self.inp(inputs)
         for block in self.blocks:
             h = block(h, emb)
         out = self.out(h)
@@ -200,8 +240,8 @@ class VectorDenoiser(nn.Module):
 
 
 def build_denoiser(config: dict) -> nn.Module:
-    """A denoiser from its config: {"kind": "unet", base, mults, attention, time_dim} or
-    {"kind": "mlp", hidden, blocks, time_dim[, channels]}."""
+    """A denoiser from its config: {"kind": "unet", base, mults, attention, time_dim[, condition]} or
+    {"kind": "mlp", hidden, blocks, time_dim[, channels, condition]}."""
     args = {k: v for k, v in config.items() if k != "kind"}
     if config.get("kind") == "unet":
         return UNet(**{k: tuple(v) if isinstance(v, list) else v for k, v in args.items()})

@@ -147,22 +147,23 @@ class GaussianDiffusion:
         return nll.where(t == 0, kl)
 
     def training_losses(self, denoise, x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor,
-                        min_snr_gamma: float | None = None) -> dict:
+                        min_snr_gamma: float | None = None, model_kwargs: dict | None = None) -> dict:
         """The hybrid loss L_simple + lambda L_vlb per sample, the mean stopped in the vlb term.
 
         Parameters
         ----------
-        denoise : callable (x_t (B, ...), timesteps (B,) int64) -> (eps, v), each (B, ...).
+        denoise : callable (x_t (B, ...), timesteps (B,) int64, **model_kwargs) -> (eps, v), each (B, ...).
         x0 : (B, ...) clean latents; t : (B,) steps; noise : (B, ...) standard normal.
         min_snr_gamma : weight L_simple by min(SNR_t, gamma) / SNR_t (min-SNR weighting, Hang et
             al. 2023), which lowers the weight of the low-noise steps; None: unweighted.
+        model_kwargs : passed on to `denoise` (a condition: cond and mask, each (B, K)).
 
         Returns
         -------
         dict of (B,) tensors: `loss`, `mse`, `vb`.
         """
         xt = self.q_sample(x0, t, noise)
-        eps, v = denoise(xt, self.model_timesteps(t))
+        eps, v = denoise(xt, self.model_timesteps(t), **(model_kwargs or {}))
         mse = mean_flat((noise - eps) ** 2)
         simple = mse
         if min_snr_gamma is not None:

@@ -23,13 +23,15 @@ PRESETS = {
         "autoencoder": {"kind": "radial", "band_start": 36},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 5_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
-                      "latent_scale": "channel", "band_direction": "drawn", "min_snr_gamma": 5.0, "clip": "training_range"},
+                      "latent_scale": "channel", "band_direction": "drawn", "min_snr_gamma": 5.0, "clip": "training_range",
+                      "condition": {"drop_each": 0.5, "drop_all": 0.15, "guidance": 1.0}},
         "sampling": {"default_sampler": "ddim", "default_steps": 250, "keep_d_range": True},
     },
     "tiny": {
         "autoencoder": {"epochs": 2, "batch_size": 16, "lr": 1e-3, "loss": "chamfer"},
         "denoiser": {"kind": "mlp", "hidden": 64, "blocks": 1, "time_dim": 32},
-        "diffusion": {"steps": 30, "batch_size": 16, "lr": 1e-3, "ema": 0.9, "timesteps": 1000},
+        "diffusion": {"steps": 30, "batch_size": 16, "lr": 1e-3, "ema": 0.9, "timesteps": 1000,
+                      "condition": {"drop_each": 0.5, "drop_all": 0.15, "guidance": 1.0}},
         "sampling": {"default_sampler": "ddim", "default_steps": 10},
     },
 }

@@ -56,7 +56,7 @@ def template_faces_for(card: dict) -> np.ndarray | None:
 
 
 @contextmanager
-def _timed(timings: dict | None, stage: str):
+def timed(timings: dict | None, stage: str):
     """Add the block's wall time to timings[stage] (seconds), when timings is a dict."""
     t0 = time.perf_counter()
     try:
@@ -66,14 +66,53 @@ def _timed(timings: dict | None, stage: str):
             timings[stage] = timings.get(stage, 0.0) + time.perf_counter() - t0
 
 
+#: How the default sampler of a conditional model draws a grain (card `sampling.unconditional`): the
+#: groups (size, shape, convexity) whose targets are drawn from the training grains and given, or None:
+#: an empty mask (the unconditional model).
+UNCONDITIONAL_MODES = {"empty_mask": None, "drawn_descriptors": (True, True, True), "drawn_shape": (False, True, True)}
+
+
+def unconditional_groups(sampler: Sampler) -> np.ndarray | None:
+    """(3,) bool: the groups the default sampler draws and gives, None for an empty mask or an
+    unconditional model. Raises ValueError for an unknown mode."""
+    mode = (sampler.card.get("sampling") or {}).get("unconditional", "empty_mask")
+    if mode not in UNCONDITIONAL_MODES:
+        raise ValueError(f"{sampler.model_dir}: unknown sampling.unconditional {mode!r} (one of {', '.join(UNCONDITIONAL_MODES)})")
+    groups = UNCONDITIONAL_MODES[mode]
+    return None if groups is None or sampler.condition is None else np.array(groups)
+
+
+def scaled_to(points: np.ndarray, diameters: np.ndarray) -> np.ndarray:
+    """Grains (n, p, 3) scaled about their means so that their minimum bounding spheres have these
+    diameters (n,): D scales with the grain; C, F, E and convexity do not change."""
+    from sandgen.geometry.sphere import min_sphere_diameter
+
+    out = np.empty_like(points)
+    for i, (pts, d) in enumerate(zip(points, diameters)):
+        centre = pts.mean(axis=0)
+        out[i] = centre + (pts - centre) * (float(d) / min_sphere_diameter(pts))
+    return out
+
+
 def _sample_points(sampler: Sampler, n: int, seed: int, steps, sampler_name, batch_size: int, progress: bool,
                    timings: dict | None) -> np.ndarray:
-    """Sampler.sample, its two stages (latents by diffusion, decoding) timed apart."""
+    """The default sampler's grains (n, p, 3) mm, its stages (latents by diffusion, decoding) timed apart.
+
+    For a conditional model whose card draws descriptors (unconditional_groups), targets are drawn from
+    the training grains (condition.draw_targets, anywhere) and given; a drawn size is then set exactly
+    (scaled_to)."""
+    from sandgen.model.condition import draw_targets
+
     rng = np.random.default_rng(seed)
-    with _timed(timings, "sample"):
-        latents = sampler.sample_latents(n, rng, steps, sampler_name, batch_size, progress)
-    with _timed(timings, "decode"):
-        return sampler.decode_mm(latents)
+    groups = unconditional_groups(sampler)
+    targets = None if groups is None else draw_targets(sampler.condition, None, n, rng, groups=groups)
+    with timed(timings, "sample"):
+        latents = sampler.sample_latents(n, rng, steps, sampler_name, batch_size, progress,
+                                         cond=None if targets is None else targets.cond,
+                                         mask=None if targets is None else targets.mask)
+    with timed(timings, "decode"):
+        points = sampler.decode_mm(latents)
+        return scaled_to(points, targets.values[:, 0]) if targets is not None and targets.sizes_given else points
 
 
 def make_grains(
@@ -115,10 +154,10 @@ def make_grains(
     for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
         pts = points[i]
         for attempt in range(MAX_TRIES + 1):
-            with _timed(timings, "mesh"):
+            with timed(timings, "mesh"):
                 mesh = mesh_points(pts, template_faces)
             if mesh.outcome != "failed":
-                with _timed(timings, "measure"):
+                with timed(timings, "measure"):
                     metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
                 if d_range is None or d_range[0] <= metrics["D"] <= d_range[1]:
                     break

@@ -2,7 +2,9 @@
 
 All noise comes from one numpy Generator seeded by `seed`, so both backends give the same grains
 up to float error. Each backend supplies two functions over numpy arrays:
-denoise(x (B, 784) float32, t (B,) int64) -> (eps, v) and decode(z (B, 784)) -> (B, n, 3) model units.
+denoise(x (B, 784) float32, t (B,) int64, cond (B, K), mask (B, K)) -> (eps, v) and decode(z (B, 784))
+-> (B, n, 3) model units. A conditional model (card `condition`) reads cond and mask
+(sandgen.model.condition); an unconditional one is called with None for both.
 The onnx backend needs no torch (the base install); the torch backend needs the `torch` extra.
 """
 
@@ -16,6 +18,7 @@ from tqdm.auto import tqdm
 
 from sandgen.extras import require
 from sandgen.model.card import CARD, autoencoder_kind, drawn_channels
+from sandgen.model.condition import load_space
 from sandgen.model.diffusion import GaussianDiffusion, linear_betas
 from sandgen.model.samplers import get_sampler
 
@@ -53,6 +56,8 @@ def read_model_card(model_dir: Path, backend: str) -> dict:
         files.append(card["latent_std"])
     if card.get("latent_clip"):
         files.append(card["latent_clip"])
+    if card.get("condition"):
+        files.append(card["condition"]["reference"])
     if backend == "torch" and autoencoder_kind(card) == "point":
         files.append("node2vec.npy")
     absent = [f for f in files if not (model_dir / f).is_file()]
@@ -89,8 +94,9 @@ def _torch_backend(model_dir: Path, card: dict, threads: int | None):
         raise ModelError(f"the torch weights in {model_dir} are unreadable: {exc}") from None
 
     @torch.no_grad()
-    def denoise(x, t):
-        eps, v = net(torch.from_numpy(x), torch.from_numpy(t))
+    def denoise(x, t, cond=None, mask=None):
+        extra = () if cond is None else (torch.from_numpy(cond), torch.from_numpy(mask))
+        eps, v = net(torch.from_numpy(x), torch.from_numpy(t), *extra)
         return eps.numpy(), v.numpy()
 
     @torch.no_grad()
@@ -119,14 +125,35 @@ def _onnx_backend(model_dir: Path, card: dict, threads: int | None):
 
     den, dec = session("denoiser.onnx"), session("decoder.onnx")
 
-    def denoise(x, t):
-        eps, v = den.run(["eps", "v"], {"x": x.astype(np.float32, copy=False), "t": t.astype(np.int64, copy=False)})
+    k = int(card["denoiser"].get("condition") or 0)
+
+    def denoise(x, t, cond=None, mask=None):
+        feed = {"x": x.astype(np.float32, copy=False), "t": t.astype(np.int64, copy=False)}
+        if k:
+            if cond is None:  # unconditional: an empty mask
+                cond = mask = np.zeros((len(x), k), np.float32)
+            feed |= {"cond": cond.astype(np.float32, copy=False), "mask": mask.astype(np.float32, copy=False)}
+        eps, v = den.run(["eps", "v"], feed)
         return eps, v
 
     def decode(z):
         return dec.run(["points"], {"latent": z.astype(np.float32, copy=False)})[0]
 
     return denoise, decode
+
+
+def guided(denoise, scale: float):
+    """`denoise` under classifier-free guidance of `scale` w: eps_u + w (eps_c - eps_u), the unconditional
+    rows (empty mask) run in the same call; v is the conditional one's. w = 1 is the conditional model alone."""
+    def run(x, t, cond=None, mask=None):
+        if cond is None or scale == 1.0 or not mask.any():
+            return denoise(x, t, cond, mask)
+        b = len(x)
+        eps, v = denoise(np.concatenate([x, x]), np.concatenate([t, t]), np.concatenate([cond, cond]),
+                         np.concatenate([mask, np.zeros_like(mask)]))
+        return eps[b:] + np.float32(scale) * (eps[:b] - eps[b:]), v[:b]
+
+    return run
 
 
 class Sampler:
@@ -153,6 +180,12 @@ class Sampler:
         self.clip = tuple(_load_npy(self.model_dir / box).astype(np.float32)) if box else None
         drawn = self.card["diffusion"].get("band_direction") == "drawn"
         self.drawn = drawn_channels(self.card) if drawn else None
+        try:
+            self.condition = load_space(self.model_dir, self.card)
+        except ValueError as exc:
+            raise ModelError(str(exc)) from None
+        self.guidance = float(self.card["condition"]["guidance"]) if self.condition is not None else 1.0
+
         make = _onnx_backend if backend == "onnx" else _torch_backend
         self.denoise, self.decode = make(self.model_dir, self.card, threads)
         sampling = self.card.get("sampling", {})
@@ -160,15 +193,29 @@ class Sampler:
         self.default_sampler = sampling.get("default_sampler", "ddim")
 
     def sample_latents(self, n: int, rng: np.random.Generator, steps: int | None = None, sampler: str | None = None,
-                       batch_size: int = 128, progress: bool = False) -> np.ndarray:
-        """Latents (n, 784) float32 (un-normalised), batches drawn in order from `rng`."""
+                       batch_size: int = 128, progress: bool = False, cond: np.ndarray | None = None,
+                       mask: np.ndarray | None = None, guidance: float | None = None) -> np.ndarray:
+        """Latents (n, 784) float32 (un-normalised), batches drawn in order from `rng`.
+
+        cond (n, K) normalised target descriptors and mask (n, K) or (K,) of the given ones
+        (sandgen.model.condition) condition a conditional model; guidance is the scale w (default from
+        the card). Without them a conditional model samples with an empty mask (unconditionally).
+        """
         fn = get_sampler(sampler or self.default_sampler)
         steps = int(steps or self.default_steps)
+        if cond is not None and self.condition is None:
+            raise ValueError(f"model {self.model_dir} is unconditional: it takes no target descriptors")
+        if self.condition is not None:
+            k = len(self.condition.mean)
+            cond = np.zeros((n, k), np.float32) if cond is None else np.asarray(cond, np.float32)
+            mask = np.zeros((n, k), np.float32) if mask is None else np.broadcast_to(np.asarray(mask, np.float32), (n, k))
+        denoise = guided(self.denoise, self.guidance if guidance is None else float(guidance))
         out = []
         with tqdm(total=n, desc="grains", unit="grain", disable=not progress) as bar:
             for start in range(0, n, batch_size):
                 b = min(batch_size, n - start)
-                x0 = fn(self.denoise, self.diffusion, (b, 784), rng, steps=steps, clip=self.clip)
+                kwargs = None if cond is None else {"cond": cond[start:start + b], "mask": np.ascontiguousarray(mask[start:start + b])}
+                x0 = fn(denoise, self.diffusion, (b, 784), rng, steps=steps, clip=self.clip, model_kwargs=kwargs)
                 z = x0 * self.latent_std + self.latent_mean
                 if self.drawn is not None:  # an isotropic direction for the fine band (its length is ignored)
                     z[:, self.drawn] = rng.standard_normal((b, self.drawn.stop - self.drawn.start)).astype(np.float32)

@@ -1,0 +1,117 @@
+"""Targeted generation: grains inside a box of D, C/F/E and convexity, sampled conditioned on targets.
+
+Each round draws target descriptors inside the box (sandgen.model.condition.draw_targets), samples
+that many grains conditioned on them, meshes and measures every one and keeps those inside the box,
+until n are in or the attempts reach their cap. Where the box bounds D, each grain is first scaled to
+its target D: D is the minimum bounding sphere's diameter, so it scales with the grain, and C, F, E and
+convexity do not change (`fit_size`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sandgen.model.condition import draw_targets, inside
+from sandgen.runtime.pipeline import Grain, scaled_to, template_faces_for, timed
+from sandgen.runtime.sampler import Sampler
+
+#: Attempts allowed per grain wanted, by default: a box the model hits less than once in this many
+#: draws ends with the grains found and the yield reached.
+ATTEMPTS_PER_GRAIN = 20
+MIN_ROUND = 16  # grains sampled in a round at the least
+
+
+@dataclass
+class TargetedResult:
+    """The in-box grains kept (at most n, in the order found; sample_index counts every attempt), the
+    grains sampled (attempts) and how many of them were inside the box (hits)."""
+
+    grains: list[Grain] = field(default_factory=list)
+    attempts: int = 0
+    hits: int = 0
+
+    @property
+    def yield_(self) -> float:
+        """Hits per sampled grain (0 before any attempt)."""
+        return self.hits / self.attempts if self.attempts else 0.0
+
+    def report(self) -> dict:
+        return {"attempts": self.attempts, "hits": self.hits, "yield": round(self.yield_, 4)}
+
+
+def metric_values(metrics: dict) -> np.ndarray:
+    """(5,) raw descriptors of one grain's metrics, in DESCRIPTORS order (D in mm)."""
+    return np.array([metrics["D"], metrics["C"], metrics["F"], metrics["E"], metrics["convexity"]], np.float64)
+
+
+def make_targeted_grains(
+    sampler: Sampler,
+    box,
+    n: int,
+    seed: int,
+    steps: int | None = None,
+    sampler_name: str | None = None,
+    guidance: float | None = None,
+    fit_size: bool = True,
+    max_attempts: int | None = None,
+    batch_size: int = 128,
+    progress: bool = False,
+    timings: dict | None = None,
+) -> TargetedResult:
+    """Up to n grains inside `box` (a catalog.queries.GrainFilter), from a conditional model.
+
+    Parameters
+    ----------
+    sampler : a Sampler of a conditional model; box : the D (mm), C/F/E and convexity ranges;
+    n : grains wanted; seed : the draw's seed (same seed, same grains); steps, sampler_name, guidance :
+    sampling settings (defaults from the card); fit_size : scale each grain to its target D when the
+    box bounds D; max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
+    batch_size : grains per network call; timings : seconds per stage are added to it.
+
+    Returns
+    -------
+    TargetedResult; fewer than n grains when the cap was reached. Raises
+    sandgen.model.condition.UnreachableBox for a box without training grains, ValueError for an
+    unconditional model. Call on the main thread of a process (PyMeshLab).
+    """
+    from sandgen.geometry.meshing import mesh_points
+    from sandgen.geometry.metrics import grain_metrics
+
+    space = sampler.condition
+    if space is None:
+        raise ValueError(f"model {sampler.model_dir} is unconditional: targeted generation needs a conditional model")
+    cap = ATTEMPTS_PER_GRAIN * n if max_attempts is None else int(max_attempts)
+    faces = template_faces_for(sampler.card)
+    result = TargetedResult()
+    round_index = 0
+    while len(result.grains) < n and result.attempts < cap:
+        rng = np.random.default_rng([int(seed), round_index])
+        rate = max(result.yield_, 0.5) if result.attempts else 1.0
+        m = min(cap - result.attempts, max(MIN_ROUND, math.ceil((n - len(result.grains)) / rate)))
+        targets = draw_targets(space, box, m, rng)
+        with timed(timings, "sample"):
+            latents = sampler.sample_latents(m, rng, steps, sampler_name, batch_size, progress, cond=targets.cond,
+                                             mask=targets.mask, guidance=guidance)
+        with timed(timings, "decode"):
+            points = sampler.decode_mm(latents)
+        if fit_size and targets.sizes_given:
+            points = scaled_to(points, targets.values[:, 0])
+        for i in range(m):
+            pts = points[i]
+            with timed(timings, "mesh"):
+                mesh = mesh_points(pts, faces)
+            if mesh.outcome == "failed":
+                continue
+            with timed(timings, "measure"):
+                metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
+            if inside(metric_values(metrics)[None], box)[0]:
+                result.hits += 1
+                if len(result.grains) < n:
+                    result.grains.append(Grain(pts, mesh.vertices, mesh.faces, metrics, mesh.outcome, result.attempts + i))
+        result.attempts += m
+        round_index += 1
+    return result
+
