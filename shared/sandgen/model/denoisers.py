@@ -47,7 +47,7 @@ class ConditionEmbedding(nn.Module):
 def embed(time: "TimeEmbedding", condition: ConditionEmbedding | None, t, cond, mask) -> torch.Tensor:
     """The time embedding plus, for a conditional denoiser, the condition's: (B, time_dim)."""
     emb = time(t)
-    return emb if condition is None else emb + condition(cond, mask, len(t))
+    return emb if condition is None else emb + condition(cond, mask, t.shape[0])
 
 
 class TimeEmbedding(nn.Module):

@@ -22,6 +22,7 @@ from sandgen.runtime.sampler import Sampler
 #: draws ends with the grains found and the yield reached.
 ATTEMPTS_PER_GRAIN = 20
 MIN_ROUND = 16  # grains sampled in a round at the least
+BAND_CANDIDATES = 8  # fine-band directions a grain of a shape box chooses from
 
 
 @dataclass
@@ -47,6 +48,29 @@ def metric_values(metrics: dict) -> np.ndarray:
     return np.array([metrics["D"], metrics["C"], metrics["F"], metrics["E"], metrics["convexity"]], np.float64)
 
 
+def closest_band(sampler: Sampler, latents: np.ndarray, targets, rng: np.random.Generator, candidates: int,
+                 faces: np.ndarray) -> np.ndarray:
+    """Latents whose fine-band direction is the one, of `candidates` isotropic draws (the sampled one
+    first), whose decoded grain's C, F, E lie nearest the targets'.
+
+    The band's direction is drawn, not diffused (sampler.drawn), so the network cannot aim it; the
+    roughness it carries moves C, F and E by about 0.02 (docs/experiments.md). Choosing among draws is
+    a resampling of that direction given the target. Latents are returned unchanged when the model
+    has no drawn band, the shape is not given, or `candidates` < 2.
+    """
+    from sandgen.geometry.metrics import cfe
+
+    if sampler.drawn is None or candidates < 2 or not targets.mask[1] or faces is None:
+        return latents
+    width = sampler.drawn.stop - sampler.drawn.start
+    trials = np.repeat(latents[None], candidates, axis=0)
+    trials[1:, :, sampler.drawn] = rng.standard_normal((candidates - 1, len(latents), width)).astype(np.float32)
+    points = sampler.decode_mm(trials.reshape(-1, latents.shape[1])).reshape(candidates, len(latents), -1, 3)
+    got = np.stack(cfe(points.reshape(-1, points.shape[2], 3), faces), axis=-1).reshape(candidates, len(latents), 3)
+    best = ((got - targets.values[None, :, 1:4]) ** 2).sum(axis=-1).argmin(axis=0)
+    return trials[best, np.arange(len(latents))]
+
+
 def make_targeted_grains(
     sampler: Sampler,
     box,
@@ -56,6 +80,7 @@ def make_targeted_grains(
     sampler_name: str | None = None,
     guidance: float | None = None,
     fit_size: bool = True,
+    band_candidates: int = BAND_CANDIDATES,
     max_attempts: int | None = None,
     batch_size: int = 128,
     progress: bool = False,
@@ -68,7 +93,8 @@ def make_targeted_grains(
     sampler : a Sampler of a conditional model; box : the D (mm), C/F/E and convexity ranges;
     n : grains wanted; seed : the draw's seed (same seed, same grains); steps, sampler_name, guidance :
     sampling settings (defaults from the card); fit_size : scale each grain to its target D when the
-    box bounds D; max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
+    box bounds D; band_candidates : fine-band directions to choose from when the box bounds the shape
+    (closest_band); max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
     batch_size : grains per network call; timings : seconds per stage are added to it.
 
     Returns
@@ -96,6 +122,7 @@ def make_targeted_grains(
             latents = sampler.sample_latents(m, rng, steps, sampler_name, batch_size, progress, cond=targets.cond,
                                              mask=targets.mask, guidance=guidance)
         with timed(timings, "decode"):
+            latents = closest_band(sampler, latents, targets, rng, band_candidates, faces)
             points = sampler.decode_mm(latents)
         if fit_size and targets.sizes_given:
             points = scaled_to(points, targets.values[:, 0])
