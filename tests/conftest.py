@@ -9,7 +9,16 @@ tiny_model_dir
     denoiser.onnx, node2vec.npy) trained on grain_folder with the `tiny` preset (2 autoencoder
     epochs, 30 diffusion steps) and exported to ONNX, in seconds. Its grains are not realistic;
     it exercises every code path of sampling, decoding, meshing and storage. Default sampler DDIM,
-    10 steps. Read-only: copy it before changing anything in it.
+    10 steps. Its denoiser is conditional (targeted generation), with weak conditioning.
+    Read-only: copy it before changing anything in it.
+unconditional_tiny_model_dir
+    The tiny model with its denoiser retrained unconditionally (`train_diffusion(conditional=False)`)
+    and exported again.
+tiny_boxes
+    GrainFilter boxes against the tiny model's training grains: `wide` (D between their 20th and 80th
+    percentiles: every grain scaled to its target D lands inside, so targeted jobs fill up) and
+    `narrow` (C, F, E and convexity within 0.002 of one training grain's: reachable, but the model
+    practically never hits it, so targeted jobs reach their attempt cap).
 """
 
 from __future__ import annotations
@@ -56,3 +65,34 @@ def tiny_model_dir(grain_folder, tmp_path_factory) -> Path:
     train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=run_dir, progress=False)
     export_model(model_dir)
     return model_dir
+
+
+@pytest.fixture(scope="session")
+def unconditional_tiny_model_dir(tiny_model_dir, grain_folder, tmp_path_factory) -> Path:
+    import shutil
+
+    from services.trainer.diffusion import train_diffusion
+    from services.trainer.export import export_model
+
+    root = tmp_path_factory.mktemp("tiny_unconditional")
+    model_dir = root / "model"
+    shutil.copytree(tiny_model_dir, model_dir)
+    train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=root / "runs", conditional=False, progress=False)
+    export_model(model_dir)
+    return model_dir
+
+
+@pytest.fixture(scope="session")
+def tiny_boxes(tiny_model_dir) -> dict:
+    import numpy as np
+
+    from sandgen.catalog.queries import GrainFilter
+    from sandgen.model.card import read_card
+    from sandgen.model.condition import load_space
+
+    reference = load_space(tiny_model_dir, read_card(tiny_model_dir)).reference  # D C F E convexity
+    d_lo, d_hi = np.percentile(reference[:, 0], [20, 80])
+    grain = reference[np.argsort(reference[:, 0])[len(reference) // 2]]
+    near = {f"{axis}_{side}": float(value + sign * 0.002) for axis, value in zip(("c", "f", "e", "convexity"), grain[1:])
+            for side, sign in (("min", -1), ("max", 1))}
+    return {"wide": GrainFilter(d_min=float(d_lo), d_max=float(d_hi)), "narrow": GrainFilter(**near)}

@@ -31,9 +31,32 @@ def get_dispatcher(request: Request):
     return request.app.state.dispatcher
 
 
-def unprocessable(field: str, message: str, where: str = "query") -> HTTPException:
-    """A 422 shaped like FastAPI's own validation errors."""
-    return HTTPException(status_code=422, detail=[{"loc": [where, field], "msg": message, "type": "value_error"}])
+def unprocessable(field: str, message: str, where: str = "query", ctx: dict | None = None) -> HTTPException:
+    """A 422 shaped like FastAPI's own validation errors (`ctx`: details a client may read)."""
+    error = {"loc": [where, field], "msg": message, "type": "value_error"} | ({"ctx": ctx} if ctx else {})
+    return HTTPException(status_code=422, detail=[error])
+
+
+#: The C/F/E bounds that the compact `cfe` gives instead.
+CFE_BOUNDS = ("c_min", "c_max", "f_min", "f_max", "e_min", "e_max")
+
+
+def filter_from(bounds: dict, cfe: str | None, where: str = "query") -> GrainFilter:
+    """A validated GrainFilter of bounds (GrainFilter fields) and the compact cfe; 422 for cfe given with
+    c_/f_/e_ bounds, a malformed cfe, inverted ranges or values out of range (`where`: query or body)."""
+    if cfe is not None:
+        given = [k for k in CFE_BOUNDS if bounds.get(k) is not None]
+        if given:
+            raise unprocessable("cfe", f"give either cfe or {', '.join(given)}, not both", where)
+        try:
+            bounds = bounds | parse_cfe(cfe)
+        except FilterError as exc:
+            raise unprocessable(exc.field, str(exc), where) from None
+    try:
+        return GrainFilter(**bounds).validate()
+    except FilterError as exc:
+        field = "cfe" if cfe is not None and exc.field in CFE_BOUNDS else exc.field
+        raise unprocessable(field, str(exc), where) from None
 
 
 CFE_HELP = (
@@ -58,21 +81,9 @@ def grain_filter(
     job: Annotated[str | None, Query(max_length=36, description="Generation job id."), AfterValidator(printable)] = None,
 ) -> GrainFilter:
     """The grain filter of a query string; 422 for inverted ranges or a malformed cfe."""
-    bounds = dict(c_min=c_min, c_max=c_max, f_min=f_min, f_max=f_max, e_min=e_min, e_max=e_max)
-    if cfe is not None:
-        given = [k for k, v in bounds.items() if v is not None]
-        if given:
-            raise unprocessable("cfe", f"give either cfe or {', '.join(given)}, not both")
-        try:
-            bounds = parse_cfe(cfe)
-        except FilterError as exc:
-            raise unprocessable(exc.field, str(exc)) from None
-    flt = GrainFilter(d_min=d_min, d_max=d_max, convexity_min=convexity_min, convexity_max=convexity_max,
-                      model=model, job=job, **bounds)
-    try:
-        return flt.validate()
-    except FilterError as exc:
-        raise unprocessable("cfe" if cfe is not None and exc.field[:2] in ("c_", "f_", "e_") else exc.field, str(exc)) from None
+    return filter_from(dict(d_min=d_min, d_max=d_max, c_min=c_min, c_max=c_max, f_min=f_min, f_max=f_max,
+                            e_min=e_min, e_max=e_max, convexity_min=convexity_min, convexity_max=convexity_max,
+                            model=model, job=job), cfe)
 
 
 def _path_id(what: str):

@@ -63,4 +63,4 @@ def begin(session: Session, key: ApiKey | None, header: str | None, route: str,
 def finish(row: IdempotencyKey | JSONResponse | None, status_code: int, out: BaseModel) -> None:
     """Remember the answer of a claimed key (call before the transaction commits)."""
     if isinstance(row, IdempotencyKey):
-        row.status_code, row.response = status_code, out.model_dump(mode="json")
+        row.status_code, row.response = status_code, out.model_dump(mode="json", by_alias=True)

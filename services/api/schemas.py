@@ -7,6 +7,7 @@ from datetime import datetime, timezone
 from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator
+from pydantic.fields import FieldInfo
 
 from sandgen.config import MAX_GENERATE_N
 from sandgen.geometry.io import FORMATS
@@ -57,8 +58,24 @@ def _utc(value: datetime | None) -> datetime | None:
     return value
 
 
+def _bound(description: str, unit_interval: bool = True) -> FieldInfo:
+    """An optional bound of a box: a finite JSON number (not `true`, not `"0.5"`), >= 0, and <= 1 for
+    C/F/E and convexity."""
+    return Field(default=None, ge=0, le=1 if unit_interval else None, strict=True, allow_inf_nan=False,
+                 description=description)
+
+
+#: The box fields of a generation request (the filter of GET /grains less model and job), besides `cfe`.
+BOX_BOUNDS = ("d_min", "d_max", "c_min", "c_max", "f_min", "f_max", "e_min", "e_max", "convexity_min", "convexity_max")
+
+
 class GenerateRequest(BaseModel):
-    """Ask for n new grains of a model; they are generated, meshed, measured and catalogued."""
+    """Ask for n new grains of a model; they are generated, meshed, measured and catalogued.
+
+    With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E region as
+    c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every batch at
+    the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
+    """
 
     model_config = ConfigDict(extra="forbid")
 
@@ -70,6 +87,18 @@ class GenerateRequest(BaseModel):
     sampler: SamplerName | None = Field(default=None, description="Sampler (model default when omitted).")
     backend: Literal["onnx", "torch"] | None = Field(default=None, description="Inference backend (default onnx).")
     model: Text | None = Field(default=None, max_length=128, description="Model name (default: the served model).")
+    d_min: float | None = _bound("Box: smallest D, mm (inclusive).", unit_interval=False)
+    d_max: float | None = _bound("Box: largest D, mm (inclusive).", unit_interval=False)
+    c_min: float | None = _bound("Box: smallest C.")
+    c_max: float | None = _bound("Box: largest C.")
+    f_min: float | None = _bound("Box: smallest F.")
+    f_max: float | None = _bound("Box: largest F.")
+    e_min: float | None = _bound("Box: smallest E.")
+    e_max: float | None = _bound("Box: largest E.")
+    cfe: Text | None = Field(default=None, max_length=200, description=(
+        "Box: the C/F/E region as `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI` (an empty side is open), instead of c_/f_/e_ bounds."))
+    convexity_min: float | None = _bound("Box: smallest convexity V / V(hull).")
+    convexity_max: float | None = _bound("Box: largest convexity.")
 
 
 class BatchCounts(BaseModel):
@@ -79,13 +108,17 @@ class BatchCounts(BaseModel):
 
 
 class JobOut(BaseModel):
-    """A generation job: status, progress (grains done / requested), counts, error."""
+    """A generation job: status, progress (grains done / requested), counts, error; for a targeted job
+    (a box) also the grains sampled, the hits inside the box and the yield."""
+
+    model_config = ConfigDict(validate_by_name=True)
 
     id: str
     kind: str
     status: Literal["queued", "running", "done", "failed", "cancelled"]
     model_version: str
-    params: dict
+    params: dict = Field(description="The request as stored: n, seed, steps, sampler, backend, model, and for a "
+                                     "targeted job `box`, its bounds (d_min ... convexity_max, cfe expanded).")
     n_requested: int
     n_done: int
     progress: float = Field(description="Grains done / grains requested, 0 to 1.")
@@ -96,6 +129,13 @@ class JobOut(BaseModel):
     finished_at: datetime | None
     url: str = Field(description="This job's URL.")
     grains_url: str = Field(description="URL of the job's grains.")
+    attempts: int | None = Field(description=(
+        "Targeted job: grains sampled by its finished batches (null: untargeted job)."))
+    hits: int | None = Field(description=(
+        "Targeted job: sampled grains that fell inside the box; n_done counts those stored, at most n per "
+        "batch (null: untargeted job)."))
+    yield_: float | None = Field(alias="yield", description=(
+        "Targeted job: hits / attempts (null: untargeted job, or nothing sampled yet)."))
 
     _utc = field_validator("created_at", "started_at", "finished_at")(lambda cls, v: _utc(v))
 

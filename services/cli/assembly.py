@@ -237,6 +237,7 @@ def assembly_plan(
     from sandgen.assembly.selection import Filters
     from sandgen.catalog.db import session_scope, upgrade
     from sandgen.config import Settings
+    from sandgen.model.condition import UnreachableBox
     from services.worker.assembly_job import MAX_GENERATION_ROUNDS, plan_deficit
 
     settings = Settings()
@@ -248,7 +249,10 @@ def assembly_plan(
     if settings.embedded:
         upgrade(settings.catalog_url)
     with session_scope(settings) as s:
-        plan = plan_deficit(s, settings, filters, container)
+        try:
+            plan = plan_deficit(s, settings, filters, container)
+        except UnreachableBox as exc:
+            fail(f"refused (422): the catalog lacks grains of these ranges and the model cannot generate them: {exc}")
     refused = plan.impossible or plan.fraction * plan.n_generate * MAX_GENERATION_ROUNDS < plan.deficit
     out = {"have": plan.have, "needed": plan.needed, "deficit": plan.deficit, "match_fraction": plan.fraction,
            "judged_from": plan.basis, "generate": plan.n_generate, "refused_422": refused}

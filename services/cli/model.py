@@ -62,6 +62,9 @@ def train_diffusion_cmd(
     band_direction: Optional[str] = typer.Option(None, help="Radial fine band's direction: drawn at sampling time or diffused."),
     denoiser_channels: Optional[int] = typer.Option(None, help="Latent channels the MLP denoiser reads (default: the modelled ones)."),
     weights: Optional[str] = typer.Option(None, help="Weights written to denoiser.pt: ema or raw (the last step's)."),
+    conditional: Optional[bool] = typer.Option(None, "--conditional/--unconditional", help="Condition the denoiser on D, C, F, E and convexity (default: as the preset says)."),
+    drop_each: Optional[float] = typer.Option(None, help="Override the preset's rate at which each descriptor is dropped in training."),
+    drop_all: Optional[float] = typer.Option(None, help="Override the preset's rate at which all descriptors are dropped together."),
     max_minutes: Optional[float] = typer.Option(None, help="Stop at the first checkpoint past this many minutes of this call (a resumed run gets a fresh budget)."),
     threads: int = typer.Option(1, help="torch threads."),
     runs: Optional[Path] = typer.Option(None, help="Checkpoint folder (default runs/<model name>)."),
@@ -80,7 +83,8 @@ def train_diffusion_cmd(
         block = train_diffusion(data, out, preset=preset, run_dir=runs, steps=steps, batch_size=batch_size, lr=lr,
                                 latent_scale=latent_scale, min_snr_gamma=min_snr_gamma,
                                 band_direction=band_direction, denoiser_channels=denoiser_channels,
-                                weights=weights, max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
+                                weights=weights, conditional=conditional, drop_each=drop_each, drop_all=drop_all,
+                                max_minutes=max_minutes, threads=threads, seed=seed, resume=resume, progress=True)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
     emit(block, as_json, f"diffusion: {block['steps']} steps in {block['wall_s']} s, final loss {block['final_loss']}")
@@ -109,18 +113,27 @@ def generate_cmd(
     sampler: Optional[str] = typer.Option(None, "--sampler", help="ancestral, respaced or ddim (default from model.json)."),
     backend: str = typer.Option("onnx", "--backend", help="onnx (default) or torch (reference)."),
     model: Optional[Path] = typer.Option(None, "--model", help="Model directory (default: the shipped model)."),
+    d_range: Optional[str] = typer.Option(None, "--d", help="Box: D range LO:HI in mm (an empty side is open: 0.2:)."),
+    cfe: Optional[str] = typer.Option(None, "--cfe", help="Box: C/F/E region C_LO:C_HI,F_LO:F_HI,E_LO:E_HI (empty sides open)."),
+    convexity: Optional[str] = typer.Option(None, "--convexity", help="Box: convexity range LO:HI."),
     batch_size: int = typer.Option(128, help="Grains per network call."),
     threads: Optional[int] = typer.Option(None, help="Backend threads (default: the backend's)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Generate grains: sample latents, decode, back to mm, mesh, measure; write a grain folder."""
+    """Generate grains: sample latents, decode, back to mm, mesh, measure; write a grain folder.
+
+    With a box (--d, --cfe, --convexity) a conditional model aims at it and only grains inside it are
+    written, up to 20 attempts per grain; fewer than --n after that cap: those found are written and
+    the command exits with status 1 and the yield reached."""
     import time
 
+    from sandgen.catalog.queries import FilterError, parse_box
     from sandgen.data.folder import manifest_descriptors, write_grain_folder
     from sandgen.geometry.stats import summary
     from sandgen.model.samplers import SAMPLERS
     from sandgen.runtime import load_sampler
     from sandgen.runtime.pipeline import make_grains
+    from sandgen.runtime.targeted import make_targeted_grains
 
     if n < 1:
         fail("--n must be at least 1")
@@ -130,6 +143,10 @@ def generate_cmd(
         fail("--steps must be in 1..1000")
     if backend not in ("onnx", "torch"):
         fail(f"unknown backend {backend!r}: onnx or torch")
+    try:
+        box = parse_box(d_range, cfe, convexity)
+    except FilterError as exc:
+        fail(str(exc))
     if backend == "torch":
         need("torch", "--backend torch")
     try:
@@ -137,20 +154,39 @@ def generate_cmd(
     except (FileNotFoundError, ValueError) as exc:
         fail(str(exc))
     started = time.perf_counter()
-    grains = make_grains(smp, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size, progress=progress_enabled())
+    targeted, shortfall = {}, None
+    if box.as_params():
+        try:
+            found = make_targeted_grains(smp, box, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
+                                         progress=progress_enabled())
+        except ValueError as exc:  # an unconditional model, a box without training grains
+            fail(str(exc))
+        grains, targeted = found.grains, {"box": box.as_params(), **found.report()}
+        shortfall = found.shortfall(n)
+        if not grains:
+            fail(shortfall, code=1)
+    else:
+        grains = make_grains(smp, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
+                             progress=progress_enabled())
     wall = time.perf_counter() - started
     names = [f"gen_{seed}_{g.sample_index:06d}" for g in grains]
     meta = {"kind": "generated", "model_version": smp.model_version, "model_dir": str(smp.model_dir), "seed": seed,
-            "sampler": sampler or smp.default_sampler, "steps": steps or smp.default_steps, "backend": backend}
+            "sampler": sampler or smp.default_sampler, "steps": steps or smp.default_steps, "backend": backend, **targeted}
     write_grain_folder(out, names, [(g.vertices, g.faces) for g in grains], meta,
                        extra_columns={"outcome": [g.outcome for g in grains], "sample_index": [g.sample_index for g in grains]},
                        metrics=[g.metrics for g in grains])
     m = [g.metrics for g in grains]
     stats = summary([r["D"] for r in m], [r["C"] for r in m], [r["F"] for r in m], [r["E"] for r in m],
                     descriptors=manifest_descriptors(m))
-    result = {**meta, "out": str(out), "count": n, "wall_s": round(wall, 2),
+    result = {**meta, "out": str(out), "count": len(grains), "wall_s": round(wall, 2),
               "outcomes": {o: sum(g.outcome == o for g in grains) for o in sorted({g.outcome for g in grains})}, **stats}
-    emit(result, as_json, f"wrote {n} grains to {out} in {wall:.1f} s (mean D {stats['size']['mean']:.4f} mm)")
+    text = f"wrote {len(grains)} grains to {out} in {wall:.1f} s (mean D {stats['size']['mean']:.4f} mm)"
+    if targeted:
+        text += (f"; {targeted['attempts']} attempts, {targeted['hits']} inside the box "
+                 f"(yield {100 * targeted['yield']:.1f} %)")
+    emit(result, as_json, text)
+    if shortfall:
+        fail(shortfall, code=1)
 
 
 def compare_cmd(
@@ -395,7 +431,47 @@ def bench_latents_cmd(
     emit(res, as_json, "\n".join(lines))
 
 
+def bench_conditional_cmd(
+    model: Optional[Path] = typer.Option(None, "--model", help="Conditional model directory (default: the shipped model)."),
+    training: Path = typer.Option(Path("data/f50"), "--training", help="The model's training grains (memorisation)."),
+    n: int = typer.Option(200, "--n", help="In-box grains wanted per range."),
+    unconditional_n: int = typer.Option(3072, "--unconditional-n", help="Grains of the unconditional draw."),
+    reference_n: int = typer.Option(100_000, "--reference-n", help="Grains of the synthetic reference."),
+    reference_seed: int = typer.Option(7001, "--reference-seed", help="Seed of the synthetic reference (no training used it)."),
+    seed: int = typer.Option(4242, "--seed", help="Seed of the draws."),
+    ranges: str = typer.Option("ABCDEF", "--ranges", help="Which of the paper's ranges A..F."),
+    cache: Optional[Path] = typer.Option(Path("out/conditional_reference.npz"), "--cache", help="Cache of the reference's descriptors ('' for none)."),
+    backend: str = typer.Option("onnx", "--backend", help="onnx | torch"),
+    threads: Optional[int] = typer.Option(None, "--threads", help="Compute threads."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write the report here as JSON too."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Targeted against unconditional generation on the paper's ranges A..F: yield, cost per in-box
+    grain, KS against a large synthetic reference's in-box grains, and memorisation."""
+    need("torch", "bench conditional")  # the Chamfer distances of the memorisation figure
+    from sandgen.jsonio import to_json
+    from sandgen.runtime.conditional_bench import RANGES, bench_conditional, markdown_table
+
+    if not ranges or set(ranges) - set(RANGES):
+        fail(f"--ranges must be letters of {RANGES}, got {ranges!r}")
+    if not (training / "manifest.csv").is_file():
+        fail(f"{training} is not a grain folder (make it with: sandgen synth --n 1542 --seed 0 --out {training})")
+    if cache is not None and not str(cache):
+        cache = None
+    try:
+        res = bench_conditional(model, training, n=n, unconditional_n=unconditional_n, reference_n=reference_n,
+                                reference_seed=reference_seed, seed=seed, ranges=ranges, cache=cache,
+                                backend=backend, threads=threads, progress=progress_enabled())
+    except (ValueError, FileNotFoundError) as exc:
+        fail(str(exc))
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(to_json(res) + "\n", encoding="utf-8")
+    emit(res, as_json, markdown_table(res))
+
+
 def _register_bench(bench: typer.Typer) -> None:
     bench.command("sampling")(bench_sampling_cmd)
     bench.command("fidelity")(bench_fidelity_cmd)
     bench.command("latents")(bench_latents_cmd)
+    bench.command("conditional")(bench_conditional_cmd)

@@ -195,8 +195,7 @@ def train_diffusion(
     diffusion = GaussianDiffusion(linear_betas(dcfg["timesteps"]))
     torch.manual_seed(seed)
     denoiser_cfg = {**cfg["denoiser"], **modelled_channels(card, drawn, cfg["denoiser"])}
-    if condition:
-        denoiser_cfg["condition"] = len(FEATURES)
+    denoiser_cfg["condition"] = len(FEATURES) if condition else 0  # replaces a retrained card's
     if denoiser_channels is not None and denoiser_cfg.get("kind") == "mlp":
         denoiser_cfg["channels"] = denoiser_channels
     net = build_denoiser(denoiser_cfg)

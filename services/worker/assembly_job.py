@@ -24,8 +24,9 @@ from sandgen.assembly import deficit
 from sandgen.assembly.deposition import DepositionError
 from sandgen.assembly.selection import Filters, choose, expected_count
 from sandgen.jsonio import to_json
+from sandgen.model.condition import UnreachableBox
 from services.worker.dispatch import dispatcher_for
-from services.worker.job_maker import create_model_generation_job
+from services.worker.job_maker import UnconditionalModel, check_box, create_model_generation_job
 
 log = logging.getLogger(__name__)
 
@@ -37,13 +38,15 @@ STALE_RUNNING_S = 1800.0  # a running assembly not updated for this long was los
 @dataclass(frozen=True)
 class DeficitPlan:
     """What an assembly lacks and what it would generate: grains matching now, about needed, the
-    expected match fraction of new grains (and its basis), and the grains one job would make."""
+    expected match fraction of new grains (and its basis), the grains one job would make, and the
+    box that job is aimed at (a conditional model: every grain it stores matches), else None."""
 
     have: int
     needed: int
     fraction: float
     basis: str
     n_generate: int
+    box: dict | None = None
 
     @property
     def deficit(self) -> int:
@@ -85,11 +88,40 @@ def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate
     return deficit.MatchEstimate(1.0, "unknown")
 
 
+def targeted_box(settings, filters: Filters) -> dict | None:
+    """The box of a deficit's generation job: the filters' bounds when the default model is conditional,
+    None for an unconditional model, no model, or no bounds.
+
+    Raises
+    ------
+    sandgen.model.condition.UnreachableBox when no training grain of the model lies in the box.
+    """
+    box = grain_filter(filters)
+    if not box.as_params():
+        return None
+    try:
+        model_dir = settings.resolve_model(None)
+    except ValueError:  # no model: request_grains says so
+        return None
+    try:
+        check_box(model_dir, box)
+    except UnconditionalModel:
+        return None
+    return box.as_params()
+
+
 def plan_deficit(session, settings, filters: Filters, container, have: int | None = None,
                  mean_volume: float | None = None) -> DeficitPlan:
     """The grains an assembly lacks and the size of the generation job that would cover them.
 
-    `have` and `mean_volume` (mm^3) of the matching catalog grains are counted when not given.
+    With a conditional model the job is targeted at the filters' box, so its expected match fraction is
+    1 (basis `targeted`); otherwise it is estimated (match_estimate). `have` and `mean_volume` (mm^3)
+    of the matching catalog grains are counted when not given.
+
+    Raises
+    ------
+    sandgen.model.condition.UnreachableBox when grains must be generated, the model is conditional and
+    none of its training grains lies in the box.
     """
     from sqlalchemy import func, select
 
@@ -104,9 +136,10 @@ def plan_deficit(session, settings, filters: Filters, container, have: int | Non
     needed = expected_count(container.volume_mm3, float(mean_volume))
     if have >= needed:
         return DeficitPlan(have, needed, 1.0, "catalog", 0)
-    est = match_estimate(session, settings, filters)
+    box = targeted_box(settings, filters)
+    est = deficit.MatchEstimate(1.0, "targeted") if box is not None else match_estimate(session, settings, filters)
     n = deficit.generation_size(needed - have, est.fraction, settings.sandgen_max_generate)
-    return DeficitPlan(have, needed, est.fraction, est.basis, n)
+    return DeficitPlan(have, needed, est.fraction, est.basis, n, box)
 
 
 def assembly_owner(session, assembly_id: str):
@@ -134,7 +167,7 @@ def request_grains(session, settings, assembly, plan: DeficitPlan) -> tuple[str,
         check_room(session, owner, n, settings.sandgen_max_queued_grains)
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
     params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
-              "for_assembly": assembly.id}
+              "for_assembly": assembly.id} | ({"box": plan.box} if plan.box else {})
     job = create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
                                       settings.sandgen_batch_size)
     if owner is not None:
@@ -184,11 +217,14 @@ def _prepare(s, settings, assembly_id: str) -> dict:
         container = container_from_params(params)
     except (ValueError, TypeError) as exc:
         return fail(f"invalid request: {exc}")
+    job_failed = None  # a failed generation job's grains are in the catalog: pour if they are enough
     if a.status == "waiting_for_grains" and a.generation_job_id is not None:
         job = s.get(Job, a.generation_job_id)
-        if job is not None and job.status in ("failed", "cancelled"):
-            return fail(f"generation job {job.id} {job.status}: {job.error}")
-        if job is not None and job.status != "done":
+        if job is not None and job.status == "cancelled":
+            return fail(f"generation job {job.id} cancelled: {job.error}")
+        if job is not None and job.status == "failed":
+            job_failed = f"generation job {job.id} failed: {job.error}"
+        elif job is not None and job.status != "done":
             return {"status": a.status}
     out = {"params": params, "filters": filters, "container": container}
     if params.get("source", "catalog") == "reference":
@@ -197,9 +233,15 @@ def _prepare(s, settings, assembly_id: str) -> dict:
     else:
         ids, volumes = catalog_candidates(s, filters)
         # As many as the container is expected to take (the pool draws up to pool_size of them).
-        plan = plan_deficit(s, settings, filters, container, len(ids), float(volumes.mean()) if len(ids) else None)
+        try:
+            plan = plan_deficit(s, settings, filters, container, len(ids), float(volumes.mean()) if len(ids) else None)
+        except UnreachableBox as exc:
+            return fail(f"only {len(ids)} catalog grains match the filters and the model cannot generate "
+                        f"more: {exc}")
         needed = plan.needed
         if plan.deficit:
+            if job_failed:
+                return fail(f"{job_failed}; {len(ids)} catalog grains match the filters, about {needed} are needed")
             rounds = int(params.get("generation_rounds", 0))
             if rounds >= MAX_GENERATION_ROUNDS:
                 return fail(f"only {len(ids)} catalog grains match the filters after {rounds} generation "

@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import socket
 import time
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -17,6 +18,7 @@ from sqlalchemy.exc import IntegrityError
 from sandgen.catalog import jobs
 from sandgen.catalog.db import session_scope
 from sandgen.catalog.models import FINAL_STATUSES, Job
+from sandgen.catalog.queries import GrainFilter
 from sandgen.config import Settings
 
 WORKER_NAME = f"{socket.gethostname()}:{os.getpid()}"
@@ -30,34 +32,54 @@ def _sampler(model_dir: str, backend: str, threads: int):
     return load_sampler(Path(model_dir), backend=backend, threads=threads)
 
 
-def sample_batch(settings: Settings, params: dict, n: int, seed: int,
-                 timings: dict | None = None) -> list[jobs.GrainRecord]:
-    """Generate, mesh and measure n grains of one batch.
+@dataclass(frozen=True)
+class BatchSample:
+    """The grains of one batch; for a targeted job also its grains sampled, the hits inside the box
+    and, when the attempt cap left it short of its n grains, the error it ends with."""
+
+    records: list[jobs.GrainRecord]
+    sampled: int | None = None
+    hits: int | None = None
+    shortfall: str | None = None
+
+
+def sample_batch(settings: Settings, params: dict, n: int, seed: int, timings: dict | None = None) -> BatchSample:
+    """Generate, mesh and measure n grains of one batch; for a targeted job (params["box"]) only grains
+    inside the box, up to the default attempt cap (sandgen.runtime.targeted.make_targeted_grains).
 
     Parameters
     ----------
-    params : the job's stored request (model, backend, steps, sampler); seed : the batch seed;
-    timings : dict to which the seconds per stage are added (sandgen.runtime.pipeline.make_grains).
+    params : the job's stored request (model, backend, steps, sampler, box); seed : the batch seed;
+    timings : dict to which the seconds per stage are added.
 
     Returns
     -------
-    n GrainRecords (mesh in mm), sample_index 0..n-1.
+    BatchSample with n GrainRecords (mesh in mm), sample_index 0..n-1; fewer for a targeted batch
+    that reached its cap.
     """
-    from sandgen.runtime import pipeline
+    from sandgen.runtime import pipeline, targeted
 
     model_dir = settings.resolve_model(params.get("model"))
     sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads)
-    grains = pipeline.make_grains(sampler, n, seed, steps=params.get("steps"), sampler_name=params.get("sampler"),
-                                  timings=timings)
-    return [jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains]
+    steps, sampler_name = params.get("steps"), params.get("sampler")
+    if not params.get("box"):
+        grains = pipeline.make_grains(sampler, n, seed, steps=steps, sampler_name=sampler_name, timings=timings)
+        return BatchSample([jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains])
+    result = targeted.make_targeted_grains(sampler, GrainFilter(**params["box"]), n, seed, steps=steps,
+                                           sampler_name=sampler_name, timings=timings)
+    records = [jobs.GrainRecord(i, g.vertices, g.faces, g.metrics) for i, g in enumerate(result.grains)]
+    return BatchSample(records, result.attempts, result.hits, result.shortfall(n))
 
 
 def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
     """Run one batch of a job; idempotent on (job, batch).
 
+    A targeted batch that reaches its attempt cap stores the grains it found and fails for good with
+    the yield reached (complete_batch's shortfall): a result, not an error, so nothing is raised.
+
     Returns
     -------
-    Grains inserted, or None when the batch was already done (a duplicate delivery).
+    Grains inserted, or None when the batch had already finished (a duplicate delivery).
 
     Raises
     ------
@@ -71,13 +93,14 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
         job = s.get(Job, job_id)
         params, n, seed = dict(job.params), batch.n, batch.seed
     timings: dict = {}
-    records = sample_batch(settings, params, n, seed, timings)
+    sample = sample_batch(settings, params, n, seed, timings)
     t0 = time.perf_counter()
-    meshes = jobs.encode_meshes(records)
+    meshes = jobs.encode_meshes(sample.records)
     t1 = time.perf_counter()
     try:
         with session_scope(settings) as s:
-            inserted = jobs.complete_batch(s, job_id, batch_index, records, meshes)
+            inserted = jobs.complete_batch(s, job_id, batch_index, sample.records, meshes, sampled=sample.sampled,
+                                           hits=sample.hits, shortfall=sample.shortfall)
     except IntegrityError as exc:  # a concurrent run of the same batch committed first
         if jobs.insert_is_duplicate(exc):
             return None
@@ -87,7 +110,7 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
     timings |= {"encode": t1 - t0, "insert": time.perf_counter() - t1}
     with session_scope(settings) as s:
         jobs.record_timings(s, job_id, batch_index, timings)
-    return len(records)
+    return len(sample.records)
 
 
 def record_failure(settings: Settings, job_id: str, batch_index: int, error: BaseException, final: bool) -> None:

@@ -16,6 +16,7 @@ from sandgen.assembly.catalog_source import container_from_params, filters_from_
 from sandgen.catalog import jobs
 from sandgen.catalog.models import Assembly
 from sandgen.config import Settings
+from sandgen.model.condition import UnreachableBox
 from sandgen.security import policy
 from sandgen.security.owners import record_assembly_owner, visible
 from sandgen.security.quota import room_left
@@ -41,8 +42,9 @@ def assembly_out(a: Assembly, request: Request) -> AssemblyOut:
 
 def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest, key) -> None:
     """Refuse up front what the job would fail on or what would overrun the key's queued-grain cap:
-    422 for a reference source the server lacks or a range the model (practically) never makes,
-    429 when the expected deficit exceeds the grains the key may still queue."""
+    422 for a reference source the server lacks, a range the model (practically) never makes or, for a
+    conditional model, a box without training grains; 429 when the expected deficit exceeds the grains
+    the key may still queue."""
     if body.source == "reference":
         ref = settings.sandgen_reference_dir
         if ref is None or not Path(ref).is_dir():
@@ -50,7 +52,11 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
                                 "this server, which has none", "body")
         return
     params = body.model_dump(mode="json")
-    plan = plan_deficit(session, settings, filters_from_params(params), container_from_params(params))
+    try:
+        plan = plan_deficit(session, settings, filters_from_params(params), container_from_params(params))
+    except UnreachableBox as exc:
+        raise unprocessable("size", f"the catalog lacks grains of these ranges and the model cannot generate "
+                            f"them: {exc}", "body", ctx={"ranges": exc.ranges}) from None
     if not plan.n_generate:
         return
     if plan.impossible:

@@ -13,15 +13,25 @@ from pydantic import BeforeValidator
 
 from sandgen.catalog import queries
 from sandgen.catalog.models import is_row_id
-from sandgen.catalog.queries import MAX_PAGE, FilterError
+from sandgen.catalog.queries import MAX_PAGE, FilterError, GrainFilter
 from sandgen.extras import MissingExtra, require
 from sandgen.geometry.io import DEFAULT_FORMAT, MESH_FORMATS, mesh_bytes
+from sandgen.model.condition import UnreachableBox
 from services.api import idempotency
-from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, unprocessable
+from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, filter_from, unprocessable
 from services.api.routes.jobs import job_out
-from services.api.schemas import GenerateRequest, GrainOut, GrainPage, JobOut, MeshFormatName, StatsOut, integer_text
+from services.api.schemas import (
+    BOX_BOUNDS,
+    GenerateRequest,
+    GrainOut,
+    GrainPage,
+    JobOut,
+    MeshFormatName,
+    StatsOut,
+    integer_text,
+)
 from services.api.security import GenerateKey, claim_grains
-from services.worker.job_maker import create_model_generation_job
+from services.worker.job_maker import UnconditionalModel, check_box, create_model_generation_job
 
 router = APIRouter(tags=["grains"])
 
@@ -46,13 +56,32 @@ def grain_out(row, mesh_url: str) -> GrainOut:
     )
 
 
+def requested_box(body: GenerateRequest, model_dir) -> GrainFilter | None:
+    """The request's box, None when it gives no bound; 422 for an invalid box, one the model cannot aim
+    at (unconditional) or one without training grains (the message and `ctx.ranges` give the ranges
+    the model knows)."""
+    box = filter_from(body.model_dump(include=set(BOX_BOUNDS)), body.cfe, "body")
+    if not box.as_params():
+        return None
+    try:
+        check_box(model_dir, box)
+    except UnconditionalModel as exc:
+        raise unprocessable("model", str(exc), "body") from None
+    except UnreachableBox as exc:
+        raise unprocessable("box", str(exc), "body", ctx={"ranges": exc.ranges}) from None
+    return box
+
+
 @router.post("/grains:generate", status_code=202, response_model=JobOut, operation_id="generate_grains",
-             responses={422: {"description": "Invalid request (n out of range, unknown model, ...)"}})
+             responses={422: {"description": "Invalid request (n out of range, unknown model, invalid box, a box "
+                                             "the model cannot reach or an unconditional model, ...)"}})
 def generate(body: GenerateRequest, request: Request, response: Response, session: SessionDep,
              settings: SettingsDep, dispatcher: DispatcherDep, key: GenerateKey,
              idempotency_key: idempotency.IdempotencyHeader = None) -> JobOut:
-    """Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
-    the same request sent again gets the first answer and makes no second job."""
+    """Queue a generation job of `n` grains (202); poll the returned job URL. With a box (any D, C/F/E or
+    convexity bound) the job is targeted: every grain it stores lies in the box, and the job reports its
+    attempts, hits and yield. With an `Idempotency-Key`, the same request sent again gets the first
+    answer and makes no second job."""
     if body.n > settings.sandgen_max_generate:
         raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
     try:
@@ -64,11 +93,14 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
             require("torch", "the torch backend")
         except MissingExtra as exc:
             raise unprocessable("backend", str(exc), "body") from None
+    box = requested_box(body, model_dir)
     claimed = idempotency.begin(session, key, idempotency_key, "generate", body)
     if isinstance(claimed, Response):
         return claimed
     seed = body.seed if body.seed is not None else secrets.randbelow(2**31)
-    params = body.model_dump() | {"seed": seed}
+    params = body.model_dump(exclude={*BOX_BOUNDS, "cfe"}) | {"seed": seed}
+    if box is not None:
+        params["box"] = box.as_params()
     job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
     claim_grains(session, key, job.id, body.n, settings)
     out = job_out(session, job, request)

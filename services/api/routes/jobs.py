@@ -22,15 +22,19 @@ router = APIRouter(tags=["jobs"])
 
 
 def job_out(session: Session, job: Job, request: Request) -> JobOut:
-    """A job row as the API's job."""
+    """A job row as the API's job (a targeted job's attempts, hits and yield summed over its batches)."""
     url = str(request.url_for("get_job", job_id=job.id))
     grains_url = str(request.url_for("list_grains").include_query_params(job=job.id))
+    attempts = hits = rate = None
+    if (job.params or {}).get("box"):
+        attempts, hits = jobs.targeted_counts(session, job.id)
+        rate = hits / attempts if attempts else None
     return JobOut(
         id=job.id, kind=job.kind, status=job.status, model_version=job.model_version, params=job.params,
         n_requested=job.n_requested, n_done=job.n_done, progress=job.progress,
         batches=BatchCounts(total=job.n_batches, done=job.batches_done, failed=job.batches_failed),
         error=job.error, created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at,
-        url=url, grains_url=grains_url,
+        url=url, grains_url=grains_url, attempts=attempts, hits=hits, yield_=rate,
     )
 
 

@@ -1,7 +1,9 @@
 """How many grains to generate for an assembly the catalog cannot fill, judged before any is made.
 
-Generated grains are not filtered at birth: of n made, about n x fraction fall in the request's D range
-and C/F/E region. The fraction is estimated from, in this order:
+A conditional model's deficit job is targeted at the request's D range and C/F/E region: every grain
+it stores lies in them, so the fraction is 1 (basis `targeted`). An unconditional model's grains are
+not filtered at birth: of n made, about n x fraction fall in the ranges. That fraction is estimated
+from, in this order:
 - the catalog's own grains of the model (an unbiased sample of what it makes) when there are at least
   CATALOG_SAMPLE_MIN of them;
 - the model card's statistics of grains it generated (`evaluation.generated`), else of its training
@@ -30,7 +32,7 @@ class MatchEstimate:
     """Expected fraction of generated grains matching the filters, and what it was judged from."""
 
     fraction: float
-    basis: str  # "catalog", "card:generated", "card:reference", "catalog:all", "unknown"
+    basis: str  # "targeted", "catalog", "card:generated", "card:reference", "catalog:all", "unknown"
 
 
 def _normal_cdf(x: float, mean: float, std: float) -> float:

@@ -70,7 +70,8 @@ def _lock_job(session: Session, job_id: str) -> Job | None:
 
 
 def start_batch(session: Session, job_id: str, batch_index: int, worker: str) -> JobBatch | None:
-    """Mark a batch running (attempts + 1) and its job running; None when the batch is already done.
+    """Mark a batch running (attempts + 1) and its job running; None when the batch has already
+    finished (done, failed for good, or cancelled).
 
     Raises
     ------
@@ -80,7 +81,7 @@ def start_batch(session: Session, job_id: str, batch_index: int, worker: str) ->
     batch = session.get(JobBatch, (job_id, batch_index))
     if job is None or batch is None:
         raise LookupError(f"no batch {batch_index} of job {job_id}")
-    if batch.status in ("done", "cancelled"):
+    if batch.status in FINAL_STATUSES:
         return None
     if job.status == "cancelled":  # a batch requeued or redelivered after its job was cancelled
         batch.status, batch.finished_at = "cancelled", utcnow()
@@ -144,14 +145,16 @@ def grain_row(grain_id: str, model_version: str, job_id: str | None, batch_index
             sample_bucket(grain_id))
 
 
-def insert_rows(session: Session, rows) -> None:
+def insert_rows(session: Session, rows: list[tuple]) -> None:
     """Insert grain rows (ROW_COLUMNS tuples) in the session's transaction: COPY on PostgreSQL,
-    one multi-row INSERT elsewhere.
+    one multi-row INSERT elsewhere (nothing for no rows).
 
     Raises
     ------
     IntegrityError when a row breaks a constraint (the (job, batch, sample) uniqueness included).
     """
+    if not rows:  # an empty executemany would insert one row of defaults
+        return
     conn = session.connection()
     if conn.dialect.name != "postgresql":
         session.execute(insert(Grain), [dict(zip(ROW_COLUMNS, r)) for r in rows])
@@ -168,31 +171,48 @@ def insert_rows(session: Session, rows) -> None:
 
 
 def complete_batch(session: Session, job_id: str, batch_index: int, grains: list[GrainRecord],
-                   meshes: list[bytes] | None = None) -> bool:
+                   meshes: list[bytes] | None = None, sampled: int | None = None, hits: int | None = None,
+                   shortfall: str | None = None) -> bool:
     """Insert a batch's grains and mark it done, in the caller's transaction; idempotent.
 
     Parameters
     ----------
-    meshes : the grains' stored mesh bytes when already encoded (encode_meshes), else encoded here.
+    meshes : the grains' stored mesh bytes when already encoded (encode_meshes), else encoded here;
+    sampled, hits : a targeted batch's grains sampled and grains inside its box;
+    shortfall : why a targeted batch has fewer grains than asked (its attempt cap): its grains are
+    stored all the same and the batch fails for good with this error (a deterministic outcome, no retry).
 
     Returns
     -------
-    True when the grains were inserted, False when the batch was already done (nothing written).
+    True when the grains were inserted, False when the batch was already done or failed for good (nothing
+    written).
     """
     job = _lock_job(session, job_id)
     batch = session.get(JobBatch, (job_id, batch_index))
     if job is None or batch is None:
         raise LookupError(f"no batch {batch_index} of job {job_id}")
-    if batch.status == "done":
+    if batch.status in ("done", "failed"):
         return False
     meshes = encode_meshes(grains) if meshes is None else meshes
     now = utcnow()
     insert_rows(session, [grain_row(new_id(), job.model_version, job_id, batch_index, g.sample_index, batch.seed,
                                     metric_values(g.metrics), mesh, now)
                           for g, mesh in zip(grains, meshes, strict=True)])
-    batch.status, batch.finished_at, batch.error = "done", now, None
+    batch.sampled, batch.hits, batch.finished_at = sampled, hits, now
+    if shortfall is None:
+        batch.status, batch.error = "done", None
+    else:
+        _fail_for_good(job, batch, shortfall)
     _refresh_job(session, job)
     return True
+
+
+def targeted_counts(session: Session, job_id: str) -> tuple[int, int]:
+    """(grains sampled, grains inside the box) summed over a targeted job's finished batches."""
+    sampled, hits = session.execute(
+        select(func.coalesce(func.sum(JobBatch.sampled), 0), func.coalesce(func.sum(JobBatch.hits), 0))
+        .where(JobBatch.job_id == job_id)).one()
+    return int(sampled), int(hits)
 
 
 def record_timings(session: Session, job_id: str, batch_index: int, timings: dict) -> None:
@@ -205,16 +225,24 @@ def fail_batch(session: Session, job_id: str, batch_index: int, error: str, fina
     """Record a batch error; `final` marks it failed for good (no retry left), else pending again."""
     job = _lock_job(session, job_id)
     batch = session.get(JobBatch, (job_id, batch_index))
-    if job is None or batch is None or batch.status in ("done", "cancelled"):
+    if job is None or batch is None or batch.status in FINAL_STATUSES:
         return
     if job.status == "cancelled":
         batch.status, batch.error, batch.finished_at = "cancelled", error[:4000], utcnow()
         _refresh_job(session, job)
         return
-    batch.status, batch.error = ("failed" if final else "pending"), error[:4000]
     if final:
-        job.error = f"batch {batch_index}: {error}"[:4000]
+        _fail_for_good(job, batch, error)
+    else:
+        batch.status, batch.error = "pending", error[:4000]
     _refresh_job(session, job)
+
+
+def _fail_for_good(job: Job, batch: JobBatch, error: str) -> None:
+    """Mark a batch failed (never run again) and give its job the error (a cancelled job keeps its own)."""
+    batch.status, batch.error = "failed", error[:4000]
+    if job.status != "cancelled":
+        job.error = f"batch {batch.batch_index}: {error}"[:4000]
 
 
 def insert_is_duplicate(exc: IntegrityError) -> bool:

@@ -30,7 +30,7 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 JOB_STATUSES = ("queued", "running", "done", "failed", "cancelled")
 BATCH_STATUSES = ("pending", "running", "done", "failed", "cancelled")
 ASSEMBLY_STATUSES = ("queued", "waiting_for_grains", "running", "done", "failed", "cancelled")
-#: Statuses after which a job or an assembly never changes again.
+#: Statuses after which a job, a batch or an assembly never changes again.
 FINAL_STATUSES = ("done", "failed", "cancelled")
 
 
@@ -94,6 +94,9 @@ class JobBatch(Base):
     finished_at: Mapped[datetime | None] = mapped_column(DateTime(timezone=True), nullable=True)
     #: Seconds the batch spent per stage (sample, decode, mesh, measure, encode, insert), set when done.
     timings: Mapped[dict | None] = mapped_column(JSON, nullable=True)
+    #: A targeted batch (a box): grains sampled, and how many of them fell inside the box (None: untargeted).
+    sampled: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    hits: Mapped[int | None] = mapped_column(Integer, nullable=True)
 
     __table_args__ = (Index("ix_job_batches_status", "status"),)
 

@@ -79,6 +79,26 @@ class GrainFilter:
         return {f.name: getattr(self, f.name) for f in fields(self) if getattr(self, f.name) is not None}
 
 
+def parse_range(text: str, axis: str, field: str) -> tuple[float | None, float | None]:
+    """Parse one range `LO:HI` of an axis (D, C, F, E or convexity); an empty side is open (`0.2:`
+    means >= 0.2).
+
+    Raises
+    ------
+    FilterError naming `field` when the text is not LO:HI of numbers.
+    """
+    if ":" not in text:
+        raise FilterError(f"{field}: the {axis} range must be LO:HI (either side may be empty), got {text!r}", field)
+    lo, _, hi = text.partition(":")
+    out = []
+    for side, value in (("min", lo.strip()), ("max", hi.strip())):
+        try:
+            out.append(float(value) if value else None)
+        except ValueError:
+            raise FilterError(f"{field}: bound {axis.lower()}_{side} is not a number: {value!r}", field) from None
+    return out[0], out[1]
+
+
 def parse_cfe(text: str) -> dict[str, float | None]:
     """Parse the compact C/F/E region `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI` (empty side = open).
 
@@ -98,15 +118,24 @@ def parse_cfe(text: str) -> dict[str, float | None]:
     out: dict[str, float | None] = {}
     for axis, part in zip("cfe", parts):
         part = part.strip()
-        if part and ":" not in part:
-            raise FilterError(f"cfe range for {axis.upper()} must be LO:HI (either side may be empty), got {part!r}", "cfe")
-        lo, _, hi = part.partition(":")
-        for key, value in ((f"{axis}_min", lo.strip()), (f"{axis}_max", hi.strip())):
-            try:
-                out[key] = float(value) if value else None
-            except ValueError:
-                raise FilterError(f"cfe bound {key} is not a number: {value!r}", "cfe") from None
+        out[f"{axis}_min"], out[f"{axis}_max"] = parse_range(part, axis.upper(), "cfe") if part else (None, None)
     return out
+
+
+def parse_box(d: str | None = None, cfe: str | None = None, convexity: str | None = None) -> GrainFilter:
+    """A validated GrainFilter of compact ranges: D `LO:HI` (mm), the C/F/E region (parse_cfe) and
+    convexity `LO:HI`, an empty side open (`0.2:` means >= 0.2); no bound at all for all None.
+
+    Raises
+    ------
+    FilterError for a malformed range, an inverted one, a negative D or C/F/E/convexity outside [0, 1].
+    """
+    bounds = parse_cfe(cfe) if cfe is not None else {}
+    for axis, text in (("D", d), ("convexity", convexity)):
+        if text is not None:
+            name = axis.lower()
+            bounds[f"{name}_min"], bounds[f"{name}_max"] = parse_range(text.strip(), axis, name)
+    return GrainFilter(**bounds).validate()
 
 
 def where(stmt: Select, flt: GrainFilter) -> Select:

@@ -42,6 +42,13 @@ class TargetedResult:
     def report(self) -> dict:
         return {"attempts": self.attempts, "hits": self.hits, "yield": round(self.yield_, 4)}
 
+    def shortfall(self, n: int) -> str | None:
+        """The error of a draw that reached its attempt cap with fewer than n grains, else None."""
+        if len(self.grains) >= n:
+            return None
+        return (f"attempt cap reached: {len(self.grains)} of {n} grains inside the box after {self.attempts} "
+                f"attempts (yield {100 * self.yield_:.1f} %)")
+
 
 def metric_values(metrics: dict) -> np.ndarray:
     """(5,) raw descriptors of one grain's metrics, in DESCRIPTORS order (D in mm)."""

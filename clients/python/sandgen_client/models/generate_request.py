@@ -26,9 +26,25 @@ T = TypeVar("T", bound="GenerateRequest")
 class GenerateRequest:
     """ Ask for n new grains of a model; they are generated, meshed, measured and catalogued.
 
+    With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E region as
+    c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every batch at
+    the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
+
         Attributes:
             n (int): Number of grains, 1 to 10000.
             backend (GenerateRequestBackendType0 | None | Unset): Inference backend (default onnx).
+            c_max (float | None | Unset): Box: largest C.
+            c_min (float | None | Unset): Box: smallest C.
+            cfe (None | str | Unset): Box: the C/F/E region as `C_LO:C_HI,F_LO:F_HI,E_LO:E_HI` (an empty side is open),
+                instead of c_/f_/e_ bounds.
+            convexity_max (float | None | Unset): Box: largest convexity.
+            convexity_min (float | None | Unset): Box: smallest convexity V / V(hull).
+            d_max (float | None | Unset): Box: largest D, mm (inclusive).
+            d_min (float | None | Unset): Box: smallest D, mm (inclusive).
+            e_max (float | None | Unset): Box: largest E.
+            e_min (float | None | Unset): Box: smallest E.
+            f_max (float | None | Unset): Box: largest F.
+            f_min (float | None | Unset): Box: smallest F.
             model (None | str | Unset): Model name (default: the served model).
             sampler (GenerateRequestSamplerType0 | None | Unset): Sampler (model default when omitted).
             seed (int | None | Unset): Job seed (random when omitted).
@@ -37,6 +53,17 @@ class GenerateRequest:
 
     n: int
     backend: GenerateRequestBackendType0 | None | Unset = UNSET
+    c_max: float | None | Unset = UNSET
+    c_min: float | None | Unset = UNSET
+    cfe: None | str | Unset = UNSET
+    convexity_max: float | None | Unset = UNSET
+    convexity_min: float | None | Unset = UNSET
+    d_max: float | None | Unset = UNSET
+    d_min: float | None | Unset = UNSET
+    e_max: float | None | Unset = UNSET
+    e_min: float | None | Unset = UNSET
+    f_max: float | None | Unset = UNSET
+    f_min: float | None | Unset = UNSET
     model: None | str | Unset = UNSET
     sampler: GenerateRequestSamplerType0 | None | Unset = UNSET
     seed: int | None | Unset = UNSET
@@ -56,6 +83,72 @@ class GenerateRequest:
             backend = self.backend.value
         else:
             backend = self.backend
+
+        c_max: float | None | Unset
+        if isinstance(self.c_max, Unset):
+            c_max = UNSET
+        else:
+            c_max = self.c_max
+
+        c_min: float | None | Unset
+        if isinstance(self.c_min, Unset):
+            c_min = UNSET
+        else:
+            c_min = self.c_min
+
+        cfe: None | str | Unset
+        if isinstance(self.cfe, Unset):
+            cfe = UNSET
+        else:
+            cfe = self.cfe
+
+        convexity_max: float | None | Unset
+        if isinstance(self.convexity_max, Unset):
+            convexity_max = UNSET
+        else:
+            convexity_max = self.convexity_max
+
+        convexity_min: float | None | Unset
+        if isinstance(self.convexity_min, Unset):
+            convexity_min = UNSET
+        else:
+            convexity_min = self.convexity_min
+
+        d_max: float | None | Unset
+        if isinstance(self.d_max, Unset):
+            d_max = UNSET
+        else:
+            d_max = self.d_max
+
+        d_min: float | None | Unset
+        if isinstance(self.d_min, Unset):
+            d_min = UNSET
+        else:
+            d_min = self.d_min
+
+        e_max: float | None | Unset
+        if isinstance(self.e_max, Unset):
+            e_max = UNSET
+        else:
+            e_max = self.e_max
+
+        e_min: float | None | Unset
+        if isinstance(self.e_min, Unset):
+            e_min = UNSET
+        else:
+            e_min = self.e_min
+
+        f_max: float | None | Unset
+        if isinstance(self.f_max, Unset):
+            f_max = UNSET
+        else:
+            f_max = self.f_max
+
+        f_min: float | None | Unset
+        if isinstance(self.f_min, Unset):
+            f_min = UNSET
+        else:
+            f_min = self.f_min
 
         model: None | str | Unset
         if isinstance(self.model, Unset):
@@ -91,6 +184,28 @@ class GenerateRequest:
         })
         if backend is not UNSET:
             field_dict["backend"] = backend
+        if c_max is not UNSET:
+            field_dict["c_max"] = c_max
+        if c_min is not UNSET:
+            field_dict["c_min"] = c_min
+        if cfe is not UNSET:
+            field_dict["cfe"] = cfe
+        if convexity_max is not UNSET:
+            field_dict["convexity_max"] = convexity_max
+        if convexity_min is not UNSET:
+            field_dict["convexity_min"] = convexity_min
+        if d_max is not UNSET:
+            field_dict["d_max"] = d_max
+        if d_min is not UNSET:
+            field_dict["d_min"] = d_min
+        if e_max is not UNSET:
+            field_dict["e_max"] = e_max
+        if e_min is not UNSET:
+            field_dict["e_min"] = e_min
+        if f_max is not UNSET:
+            field_dict["f_max"] = f_max
+        if f_min is not UNSET:
+            field_dict["f_min"] = f_min
         if model is not UNSET:
             field_dict["model"] = model
         if sampler is not UNSET:
@@ -127,6 +242,116 @@ class GenerateRequest:
             return cast(GenerateRequestBackendType0 | None | Unset, data)
 
         backend = _parse_backend(d.pop("backend", UNSET))
+
+
+        def _parse_c_max(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        c_max = _parse_c_max(d.pop("c_max", UNSET))
+
+
+        def _parse_c_min(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        c_min = _parse_c_min(d.pop("c_min", UNSET))
+
+
+        def _parse_cfe(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        cfe = _parse_cfe(d.pop("cfe", UNSET))
+
+
+        def _parse_convexity_max(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        convexity_max = _parse_convexity_max(d.pop("convexity_max", UNSET))
+
+
+        def _parse_convexity_min(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        convexity_min = _parse_convexity_min(d.pop("convexity_min", UNSET))
+
+
+        def _parse_d_max(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        d_max = _parse_d_max(d.pop("d_max", UNSET))
+
+
+        def _parse_d_min(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        d_min = _parse_d_min(d.pop("d_min", UNSET))
+
+
+        def _parse_e_max(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        e_max = _parse_e_max(d.pop("e_max", UNSET))
+
+
+        def _parse_e_min(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        e_min = _parse_e_min(d.pop("e_min", UNSET))
+
+
+        def _parse_f_max(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        f_max = _parse_f_max(d.pop("f_max", UNSET))
+
+
+        def _parse_f_min(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        f_min = _parse_f_min(d.pop("f_min", UNSET))
 
 
         def _parse_model(data: object) -> None | str | Unset:
@@ -182,6 +407,17 @@ class GenerateRequest:
         generate_request = cls(
             n=n,
             backend=backend,
+            c_max=c_max,
+            c_min=c_min,
+            cfe=cfe,
+            convexity_max=convexity_max,
+            convexity_min=convexity_min,
+            d_max=d_max,
+            d_min=d_min,
+            e_max=e_max,
+            e_min=e_min,
+            f_max=f_max,
+            f_min=f_min,
             model=model,
             sampler=sampler,
             seed=seed,

@@ -26,31 +26,39 @@ T = TypeVar("T", bound="JobOut")
 
 @_attrs_define
 class JobOut:
-    """ A generation job: status, progress (grains done / requested), counts, error.
+    """ A generation job: status, progress (grains done / requested), counts, error; for a targeted job
+    (a box) also the grains sampled, the hits inside the box and the yield.
 
         Attributes:
+            attempts (int | None): Targeted job: grains sampled by its finished batches (null: untargeted job).
             batches (BatchCounts):
             created_at (datetime.datetime):
             error (None | str):
             finished_at (datetime.datetime | None):
             grains_url (str): URL of the job's grains.
+            hits (int | None): Targeted job: sampled grains that fell inside the box; n_done counts those stored, at most n
+                per batch (null: untargeted job).
             id (str):
             kind (str):
             model_version (str):
             n_done (int):
             n_requested (int):
-            params (JobOutParams):
+            params (JobOutParams): The request as stored: n, seed, steps, sampler, backend, model, and for a targeted job
+                `box`, its bounds (d_min ... convexity_max, cfe expanded).
             progress (float): Grains done / grains requested, 0 to 1.
             started_at (datetime.datetime | None):
             status (JobOutStatus):
             url (str): This job's URL.
+            yield_ (float | None): Targeted job: hits / attempts (null: untargeted job, or nothing sampled yet).
      """
 
+    attempts: int | None
     batches: BatchCounts
     created_at: datetime.datetime
     error: None | str
     finished_at: datetime.datetime | None
     grains_url: str
+    hits: int | None
     id: str
     kind: str
     model_version: str
@@ -61,6 +69,7 @@ class JobOut:
     started_at: datetime.datetime | None
     status: JobOutStatus
     url: str
+    yield_: float | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -70,6 +79,9 @@ class JobOut:
     def to_dict(self) -> dict[str, Any]:
         from ..models.batch_counts import BatchCounts # noqa: PLC0415
         from ..models.job_out_params import JobOutParams # noqa: PLC0415
+        attempts: int | None
+        attempts = self.attempts
+
         batches = self.batches.to_dict()
 
         created_at = self.created_at.isoformat()
@@ -84,6 +96,9 @@ class JobOut:
             finished_at = self.finished_at
 
         grains_url = self.grains_url
+
+        hits: int | None
+        hits = self.hits
 
         id = self.id
 
@@ -109,15 +124,20 @@ class JobOut:
 
         url = self.url
 
+        yield_: float | None
+        yield_ = self.yield_
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update({
+            "attempts": attempts,
             "batches": batches,
             "created_at": created_at,
             "error": error,
             "finished_at": finished_at,
             "grains_url": grains_url,
+            "hits": hits,
             "id": id,
             "kind": kind,
             "model_version": model_version,
@@ -128,6 +148,7 @@ class JobOut:
             "started_at": started_at,
             "status": status,
             "url": url,
+            "yield": yield_,
         })
 
         return field_dict
@@ -139,6 +160,14 @@ class JobOut:
         from ..models.batch_counts import BatchCounts # noqa: PLC0415
         from ..models.job_out_params import JobOutParams # noqa: PLC0415
         d = dict(src_dict)
+        def _parse_attempts(data: object) -> int | None:
+            if data is None:
+                return data
+            return cast(int | None, data)
+
+        attempts = _parse_attempts(d.pop("attempts"))
+
+
         batches = BatchCounts.from_dict(d.pop("batches"))
 
 
@@ -176,6 +205,14 @@ class JobOut:
 
 
         grains_url = d.pop("grains_url")
+
+        def _parse_hits(data: object) -> int | None:
+            if data is None:
+                return data
+            return cast(int | None, data)
+
+        hits = _parse_hits(d.pop("hits"))
+
 
         id = d.pop("id")
 
@@ -219,12 +256,22 @@ class JobOut:
 
         url = d.pop("url")
 
+        def _parse_yield_(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        yield_ = _parse_yield_(d.pop("yield"))
+
+
         job_out = cls(
+            attempts=attempts,
             batches=batches,
             created_at=created_at,
             error=error,
             finished_at=finished_at,
             grains_url=grains_url,
+            hits=hits,
             id=id,
             kind=kind,
             model_version=model_version,
@@ -235,6 +282,7 @@ class JobOut:
             started_at=started_at,
             status=status,
             url=url,
+            yield_=yield_,
         )
 
 

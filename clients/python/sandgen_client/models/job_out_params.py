@@ -20,7 +20,10 @@ T = TypeVar("T", bound="JobOutParams")
 
 @_attrs_define
 class JobOutParams:
-    
+    """ The request as stored: n, seed, steps, sampler, backend, model, and for a targeted job `box`, its bounds (d_min ...
+    convexity_max, cfe expanded).
+
+     """
 
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 

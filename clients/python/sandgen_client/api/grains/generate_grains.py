@@ -117,8 +117,10 @@ def sync_detailed(
 ) -> Response[Any | JobOut | Message]:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
-    the same request sent again gets the first answer and makes no second job.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With a box (any D, C/F/E or
+    convexity bound) the job is targeted: every grain it stores lies in the box, and the job reports its
+    attempts, hits and yield. With an `Idempotency-Key`, the same request sent again gets the first
+    answer and makes no second job.
 
     Args:
         idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
@@ -126,6 +128,12 @@ def sync_detailed(
             makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
+
+            With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E
+            region as
+            c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every
+            batch at
+            the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -157,8 +165,10 @@ def sync(
 ) -> Any | JobOut | Message | None:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
-    the same request sent again gets the first answer and makes no second job.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With a box (any D, C/F/E or
+    convexity bound) the job is targeted: every grain it stores lies in the box, and the job reports its
+    attempts, hits and yield. With an `Idempotency-Key`, the same request sent again gets the first
+    answer and makes no second job.
 
     Args:
         idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
@@ -166,6 +176,12 @@ def sync(
             makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
+
+            With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E
+            region as
+            c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every
+            batch at
+            the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -192,8 +208,10 @@ async def asyncio_detailed(
 ) -> Response[Any | JobOut | Message]:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
-    the same request sent again gets the first answer and makes no second job.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With a box (any D, C/F/E or
+    convexity bound) the job is targeted: every grain it stores lies in the box, and the job reports its
+    attempts, hits and yield. With an `Idempotency-Key`, the same request sent again gets the first
+    answer and makes no second job.
 
     Args:
         idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
@@ -201,6 +219,12 @@ async def asyncio_detailed(
             makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
+
+            With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E
+            region as
+            c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every
+            batch at
+            the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -232,8 +256,10 @@ async def asyncio(
 ) -> Any | JobOut | Message | None:
     """ Generate
 
-     Queue a generation job of `n` grains (202); poll the returned job URL. With an `Idempotency-Key`,
-    the same request sent again gets the first answer and makes no second job.
+     Queue a generation job of `n` grains (202); poll the returned job URL. With a box (any D, C/F/E or
+    convexity bound) the job is targeted: every grain it stores lies in the box, and the job reports its
+    attempts, hits and yield. With an `Idempotency-Key`, the same request sent again gets the first
+    answer and makes no second job.
 
     Args:
         idempotency_key (None | str | Unset): Any 1 to 255 visible ASCII characters: a request
@@ -241,6 +267,12 @@ async def asyncio(
             makes no new job; another body gets a 422.
         body (GenerateRequest): Ask for n new grains of a model; they are generated, meshed,
             measured and catalogued.
+
+            With any bound of the box (D, C/F/E, convexity: the filter of `GET /grains`, the C/F/E
+            region as
+            c_/f_/e_ bounds or the compact `cfe`), the job is targeted: a conditional model aims every
+            batch at
+            the box and keeps only the grains inside it, up to 20 attempts per grain wanted.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
