@@ -14,6 +14,7 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     app.command("worker")(worker)
     bench.command("catalog")(bench_catalog)
     bench.command("pipeline")(bench_pipeline)
+    bench.command("assembly-deficit")(bench_assembly_deficit)
 
 
 def serve(
@@ -158,4 +159,44 @@ def bench_pipeline(
             f"stored {r['grains_stored']}, lost {r['lost']}, duplicated {r['duplicated']}")
     emit(r, as_json, text)
     if r["lost"] or r["duplicated"] or r["jobs_done"] != r["jobs"]:
+        raise typer.Exit(1)
+
+
+def bench_assembly_deficit(
+    unconditional: str = typer.Option(..., "--unconditional", help="Model directory of an unconditional model."),
+    conditional: str = typer.Option(..., "--conditional", help="Model directory of a conditional model."),
+    range_name: str = typer.Option("C", "--range", help="The paper's assembly range, A to F."),
+    diameter: float = typer.Option(1.4, "--diameter", help="Container inner diameter, mm."),
+    height: float = typer.Option(2.5, "--height", help="Container height (fill height), mm."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the assembly request."),
+    timeout_s: float = typer.Option(7200.0, "--timeout-s", min=1, help="Seconds each assembly may take."),
+    order: str = typer.Option("unconditional-first", "--order", help="unconditional-first or conditional-first."),
+    threads: int = typer.Option(None, "--threads", min=1,
+                                help="Worker compute threads (default: SANDGEN_THREADS, else 1)."),
+    out: str = typer.Option(None, "--out", help="Also write the JSON report to this file."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """POST /assemblies of one range on an empty catalog with an unconditional and a conditional default
+    model, one after the other (`sandgen serve`, embedded worker, fresh SQLite catalog each): wall time
+    from the POST to done, the deficit jobs' grains, the pour's metrics. Exits 1 when an assembly does not
+    finish or the conditional run is not at least 3 times faster."""
+    need("service", "bench assembly-deficit")
+    need("deposition", "bench assembly-deficit")
+    from pathlib import Path
+
+    from sandgen.jsonio import to_json
+    from services.api.assembly_bench import BenchError, run_assembly_deficit_bench, summary_table
+
+    try:
+        report = run_assembly_deficit_bench(
+            Path(unconditional), Path(conditional), range_name.upper(),
+            container={"diameter_mm": diameter, "height_mm": height}, seed=seed, timeout_s=timeout_s, order=order,
+            threads=threads, progress=lambda line: typer.echo(line, err=True))
+    except (BenchError, ValueError) as exc:
+        fail(str(exc))
+    if out:
+        Path(out).write_text(to_json(report) + "\n")
+    emit(report, as_json, summary_table(report))
+    if not report["passed"]:
+        typer.echo("not passed: " + "; ".join(report["reasons"]), err=True)
         raise typer.Exit(1)
