@@ -7,7 +7,8 @@ import pytest
 from sandgen.catalog.queries import GrainFilter
 from sandgen.geometry.metrics import cfe_from_tensor
 from sandgen.model.condition import (ConditionSpace, UnreachableBox, box_groups, descriptor_values, draw_targets,
-                                     features, inside, random_rotations, turned_tensors)
+                                     features, inside, random_rotations, sizes_for_shapes,
+                                     turned_tensors)
 from services.trainer.diffusion import condition_masks
 
 
@@ -62,13 +63,15 @@ def test_a_box_gives_the_groups_it_bounds():
 def test_targets_lie_in_the_box_and_follow_its_grains(space, box):
     targets = draw_targets(space, box, 2000, np.random.default_rng(0))
     given = box_groups(box)[[0, 1, 1, 1, 2]]
+    shape_box = given[1] and not given[0]  # it gives a size too, drawn given the shape
+    given[0] |= shape_box
     probe = np.where(given, targets.values, space.reference[inside(space.reference, box)][0])
     assert inside(probe, box).mean() > 0.999
     np.testing.assert_allclose(targets.values[:, 1:4].sum(axis=1), 1.0, atol=1e-9)
     assert targets.cond.shape == (2000, 7) and (targets.cond[:, targets.mask == 0] == 0).all()
     assert targets.sizes_given == bool(given[0])
     in_box = space.reference[inside(space.reference, box)]
-    for i in np.flatnonzero(given):  # the draws spread like the box's grains (smoothed), not at one point
+    for i in np.flatnonzero(given)[int(shape_box):]:  # they spread like the box's grains (smoothed), not at one point
         assert targets.values[:, i].std() == pytest.approx(in_box[:, i].std(), rel=0.5)
     again = draw_targets(space, box, 2000, np.random.default_rng(0))
     np.testing.assert_array_equal(targets.cond, again.cond)
@@ -88,3 +91,16 @@ def test_training_masks_drop_each_group_and_all_at_their_rates():
     assert ((masks == 0).all(axis=1)).mean() == pytest.approx(0.15 + 0.85 * 0.5 ** 3, abs=0.005)
     assert masks.mean(axis=0) == pytest.approx(np.full(7, 0.85 * 0.5), abs=0.005)
     assert (masks[:, 1:6] == masks[:, [1]]).all()  # the shape's five features together
+
+
+def test_sizes_for_a_shape_follow_the_sizes_of_grains_of_that_shape():
+    rng = np.random.default_rng(4)
+    values = _values(rng, 3000)
+    values[:, 0] = np.where(values[:, 1] > 0.45, 0.4, 0.1) * np.exp(rng.normal(0, 0.05, 3000))  # D set by C
+    space = ConditionSpace.fit(values, turned_tensors(values, rng))
+    compact = np.tile([0.65, 0.2, 0.15], (500, 1))
+    flat = np.tile([0.25, 0.5, 0.25], (500, 1))
+    assert np.median(sizes_for_shapes(space, compact, rng)) == pytest.approx(0.4, rel=0.1)
+    assert np.median(sizes_for_shapes(space, flat, rng)) == pytest.approx(0.1, rel=0.1)
+    plain = draw_targets(space, GrainFilter(c_min=0.6, c_max=0.7), 200, rng, shape_sizes=False)
+    assert not plain.sizes_given and (plain.cond[:, 0] == 0).all()

@@ -64,3 +64,26 @@ def test_vector_denoiser_on_some_channels_reads_only_those():
     assert torch.allclose(eps2[:, :5], eps[:, :5])  # the first five depend on themselves only
     with pytest.raises(ValueError, match="channels"):
         VectorDenoiser(hidden=8, blocks=1, time_dim=8, channels=0)
+
+
+@pytest.mark.parametrize("config", [{"kind": "mlp", "hidden": 32, "blocks": 1, "time_dim": 16, "condition": 7},
+                                    {"kind": "unet", "base": 8, "mults": [1, 2], "attention": [], "time_dim": 16,
+                                     "condition": 7}])
+def test_a_conditional_denoiser_reads_the_given_values_only(config):
+    torch.manual_seed(0)
+    net = build_denoiser(config)
+    for p in net.parameters():  # off the zero start, so the condition's path shows
+        torch.nn.init.normal_(p, std=0.1)
+    x, t = torch.randn(3, 784), torch.tensor([5, 500, 900])
+    cond, empty = torch.randn(3, 7), torch.zeros(3, 7)
+    given = torch.tensor([[1.0, 0, 0, 0, 0, 0, 0]] * 3)
+    with torch.no_grad():
+        plain = net(x, t)[0]
+        assert torch.allclose(net(x, t, cond, empty)[0], plain)  # an empty mask is the unconditional model
+        one = net(x, t, cond, given)[0]
+        moved = cond.clone()
+        moved[:, 1:] += 5.0  # values that are not given change nothing
+        assert torch.allclose(net(x, t, moved, given)[0], one)
+        moved[:, 0] += 5.0
+        assert not torch.allclose(net(x, t, moved, given)[0], one, atol=1e-4)
+        assert not torch.allclose(one, plain, atol=1e-4)

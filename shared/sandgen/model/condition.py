@@ -33,6 +33,9 @@ BOX_AXES = (("d_min", "d_max"), ("c_min", "c_max"), ("f_min", "f_max"), ("e_min"
             ("convexity_min", "convexity_max"))
 #: Rounds of kernel draws before a target that keeps falling outside the box takes its grain's own value.
 DRAW_ROUNDS = 20
+#: Width, in spreads of C, F and E, of the shape kernel that weighs the training grains' sizes for a
+#: shape target: wide enough that a few hundred grains weigh in (docs/experiments.md).
+SIZE_KERNEL_WIDTH = 1.0
 
 
 class UnreachableBox(ValueError):
@@ -162,10 +165,32 @@ def _log_d(values: np.ndarray) -> np.ndarray:
     return out
 
 
+def _silverman_width(x: np.ndarray) -> np.ndarray:
+    """Silverman's rule-of-thumb kernel width per column: 0.9 min(sd, IQR / 1.34) n^(-1/5)."""
+    sd = x.std(axis=0)
+    iqr = np.subtract(*np.percentile(x, [75, 25], axis=0)) / 1.34
+    return 0.9 * np.minimum(sd, np.where(iqr > 0, iqr, sd)) * len(x) ** -0.2
+
+
+def sizes_for_shapes(space: ConditionSpace, cfe: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """(n,) D (mm) drawn given target C, F, E (n, 3): from every training grain, weighted by a Gaussian
+    kernel of its C, F, E's distance to the target's (SIZE_KERNEL_WIDTH spreads of each descriptor),
+    its log D smoothed by Silverman's width: a kernel estimate of p(D | C, F, E)."""
+    shapes, log_d = space.reference[:, 1:4], np.log(space.reference[:, 0])
+    dist2 = (((cfe[:, None, :] - shapes[None]) / (shapes.std(axis=0) * SIZE_KERNEL_WIDTH)) ** 2).sum(axis=-1)
+    weights = np.exp(-0.5 * (dist2 - dist2.min(axis=1, keepdims=True)))
+    cumulative = np.cumsum(weights, axis=1)
+    pick = (cumulative < rng.random(len(cfe))[:, None] * cumulative[:, -1:]).sum(axis=1)
+    return np.exp(log_d[pick] + rng.standard_normal(len(cfe)) * _silverman_width(log_d[:, None])[0])
+
+
 def draw_targets(space: ConditionSpace, box, n: int, rng: np.random.Generator,
-                 groups: np.ndarray | None = None) -> Targets:
+                 groups: np.ndarray | None = None, shape_sizes: bool = True) -> Targets:
     """n target descriptors inside the box (None: anywhere), as the denoiser's condition: the groups the
-    box bounds are given, or `groups` ((3,) bool: size, shape, convexity) when given.
+    box bounds are given, or `groups` ((3,) bool: size, shape, convexity) when given. With
+    `shape_sizes`, a box that bounds the shape but not the size also gives a size, drawn given each
+    target's shape (sizes_for_shapes): the network's own sizes for a given shape miss the training
+    grains' (docs/experiments.md).
 
     A smoothed bootstrap of the training grains in the box that keeps their mean and variance
     (Silverman 1986, 6.4.1): a grain is drawn at random, each of its descriptors (log D, C, F, E,
@@ -178,8 +203,7 @@ def draw_targets(space: ConditionSpace, box, n: int, rng: np.random.Generator,
     given = groups[list(DESCRIPTOR_GROUPS)]
     coords = _log_d(rows)
     centre, sd = coords.mean(axis=0), coords.std(axis=0)
-    iqr = np.subtract(*np.percentile(coords, [75, 25], axis=0)) / 1.34
-    width = 0.9 * np.minimum(sd, np.where(iqr > 0, iqr, sd)) * len(rows) ** -0.2
+    width = _silverman_width(coords)
     shrink = 1.0 / np.sqrt(1.0 + (width / np.where(sd > 0, sd, 1.0)) ** 2)
     bounds = box_bounds(box)
     bounds[0] = np.log(np.maximum(bounds[0], 1e-12))
@@ -197,6 +221,10 @@ def draw_targets(space: ConditionSpace, box, n: int, rng: np.random.Generator,
         todo = todo[~ok]
     values = out.copy()
     values[:, 0] = np.exp(out[:, 0])
+    if shape_sizes and groups[1] and not groups[0]:  # a shape box: its few grains' sizes are no sample of D
+        values[:, 0] = sizes_for_shapes(space, values[:, 1:4], rng)
+        groups = groups.copy()
+        groups[0] = True
     mask = feature_mask(groups)
     cond = space.normalise(features(values, turned_tensors(values, rng))) * mask
     return Targets(values, cond.astype(np.float32), mask)

@@ -69,7 +69,7 @@ def timed(timings: dict | None, stage: str):
 #: How the default sampler of a conditional model draws a grain (card `sampling.unconditional`): the
 #: groups (size, shape, convexity) whose targets are drawn from the training grains and given, or None:
 #: an empty mask (the unconditional model).
-UNCONDITIONAL_MODES = {"empty_mask": None, "drawn_descriptors": (True, True, True), "drawn_shape": (False, True, True)}
+UNCONDITIONAL_MODES = {"empty_mask": None, "drawn_descriptors": (True, True, True)}
 
 
 def unconditional_groups(sampler: Sampler) -> np.ndarray | None:
@@ -99,8 +99,9 @@ def _sample_points(sampler: Sampler, n: int, seed: int, steps, sampler_name, bat
     """The default sampler's grains (n, p, 3) mm, its stages (latents by diffusion, decoding) timed apart.
 
     For a conditional model whose card draws descriptors (unconditional_groups), targets are drawn from
-    the training grains (condition.draw_targets, anywhere) and given; a drawn size is then set exactly
-    (scaled_to)."""
+    the training grains (condition.draw_targets, anywhere) and given to the conditional model alone
+    (guidance 1: guidance sharpens the grains toward their targets and narrows their spread, which
+    targeted generation wants and this sampler does not); a drawn size is then set exactly (scaled_to)."""
     from sandgen.model.condition import draw_targets
 
     rng = np.random.default_rng(seed)
@@ -109,7 +110,7 @@ def _sample_points(sampler: Sampler, n: int, seed: int, steps, sampler_name, bat
     with timed(timings, "sample"):
         latents = sampler.sample_latents(n, rng, steps, sampler_name, batch_size, progress,
                                          cond=None if targets is None else targets.cond,
-                                         mask=None if targets is None else targets.mask)
+                                         mask=None if targets is None else targets.mask, guidance=1.0)
     with timed(timings, "decode"):
         points = sampler.decode_mm(latents)
         return scaled_to(points, targets.values[:, 0]) if targets is not None and targets.sizes_given else points
