@@ -1,10 +1,11 @@
 """Targeted generation: grains inside a box of D, C/F/E and convexity, sampled conditioned on targets.
 
 Each round draws target descriptors inside the box (sandgen.model.condition.draw_targets), samples
-that many grains conditioned on them, meshes and measures every one and keeps those inside the box,
-until n are in or the attempts reach their cap. Where the box bounds D, each grain is first scaled to
-its target D: D is the minimum bounding sphere's diameter, so it scales with the grain, and C, F, E and
-convexity do not change (`fit_size`).
+that many grains conditioned on them (the fine band's direction chosen among draws for a shape box,
+closest_band), meshes and measures every one and keeps those inside the box, until n are in or the
+attempts reach their cap. Where a size is given (the box bounds D, or bounds the shape, whose size is
+then drawn given it), each grain is first scaled to its target D: D is the minimum bounding sphere's
+diameter, so it scales with the grain, and C, F, E and convexity do not change (`fit_size`).
 """
 
 from __future__ import annotations
