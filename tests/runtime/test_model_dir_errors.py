@@ -16,7 +16,8 @@ from sandgen.runtime.sampler import ModelError, load_sampler
 from services.cli.main import app
 
 ROOT = Path(__file__).resolve().parents[2]
-ONNX_FILES = ("model.json", "latent_mean.npy", "latent_std.npy", "latent_clip.npy", "denoiser.onnx", "decoder.onnx")
+ONNX_FILES = ("model.json", "latent_mean.npy", "latent_std.npy", "latent_clip.npy", "condition_reference.npy",
+              "denoiser.onnx", "decoder.onnx")
 
 
 @pytest.fixture()
@@ -31,7 +32,7 @@ def model_copy(tmp_path) -> Path:
 
 def test_the_package_holds_the_repository_model_and_migrations(monkeypatch):
     monkeypatch.delenv("SANDGEN_MODEL_DIR", raising=False)
-    for name in ("model.json", "denoiser.onnx", "decoder.onnx", "latent_mean.npy", "latent_std.npy", "latent_clip.npy"):
+    for name in ONNX_FILES:
         assert (DEFAULT_MODEL_DIR / name).read_bytes() == (ROOT / "artifacts/models/f50-cpu" / name).read_bytes()
     assert sorted(p.name for p in (MIGRATIONS_DIR / "versions").glob("*.py")) == \
         sorted(p.name for p in (ROOT / "migrations/versions").glob("*.py"))
@@ -42,7 +43,7 @@ def test_the_onnx_files_alone_make_a_working_model(model_copy):
     assert load_sampler(model_copy, "onnx").sample(2, seed=0, steps=2).shape == (2, 600, 3)
 
 
-@pytest.mark.parametrize("remove", ["decoder.onnx", "latent_mean.npy"])
+@pytest.mark.parametrize("remove", ["decoder.onnx", "latent_mean.npy", "condition_reference.npy"])
 def test_a_missing_file_is_named_with_the_model_path(model_copy, remove):
     (model_copy / remove).unlink()
     with pytest.raises(FileNotFoundError, match=f"model {model_copy} lacks {remove}"):
