@@ -4,7 +4,6 @@ sees or cancels an object, and cancelling releases the quota. Real app, SQLite c
 
 import json
 import math
-import shutil
 
 import pytest
 from fastapi.testclient import TestClient
@@ -27,10 +26,15 @@ PAPER = {"container": {"diameter_mm": 1.4, "height_mm": 2.5}, "size": {"d_min": 
 
 @pytest.fixture
 def f50_card_dir(tmp_path):
-    """A model folder holding the shipped model's card (its statistics are what the deficit is judged by)."""
+    """A model folder holding the shipped model's card as an unconditional model's (its statistics are
+    what the deficit of an unconditional model is judged by; a conditional one targets its deficit,
+    tests/assembly/test_asm_targeted_deficit.py)."""
     model = tmp_path / "f50-card"
     model.mkdir()
-    shutil.copy(DEFAULT_MODEL_DIR / "model.json", model / "model.json")
+    card = json.loads((DEFAULT_MODEL_DIR / "model.json").read_text())
+    card.pop("condition", None)
+    card["denoiser"]["condition"] = 0
+    (model / "model.json").write_text(json.dumps(card))
     return model
 
 
