@@ -38,7 +38,10 @@ def test_grains_outside_the_kept_d_range_are_redrawn(tiny_model_dir):
     sampler = load_sampler(tiny_model_dir, "onnx")
     free = make_grains(sampler, 12, seed=3, steps=5)
     d = np.sort([g.metrics["D"] for g in free])
-    lo, hi = float(d[2]), float(d[-3])  # the draw's own two smallest and two largest fall outside
+    # The draw's own smallest and largest fall outside. A redraw lands inside with the probability the
+    # range covers (about 9/13 here; two outside on each side, about 7/13, left each outsider a 1 %
+    # chance of missing six times with this random tiny model).
+    lo, hi = float(d[1]), float(d[-2])
     sampler.card = {**sampler.card, "d_range_mm": [lo, hi], "sampling": {**sampler.card.get("sampling", {}), "keep_d_range": True}}
     kept = make_grains(sampler, 12, seed=3, steps=5)
     d_kept = np.array([g.metrics["D"] for g in kept])
