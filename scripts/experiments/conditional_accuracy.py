@@ -14,17 +14,17 @@ import json
 
 import numpy as np
 
-from sandgen.model.condition import DESCRIPTOR_GROUPS, DESCRIPTORS, feature_mask, features, turned_tensors
+from sandgen.model.condition import (DESCRIPTOR_GROUPS, DESCRIPTORS, descriptor_values, feature_mask, features,
+                                     turned_tensors)
 from sandgen.runtime.fidelity_bench import _measure
 from sandgen.runtime.sampler import load_sampler
-from sandgen.runtime.targeted import metric_values
 
 GIVEN = {"all": (True, True, True), "size": (True, False, False), "shape": (False, True, False),
          "shape+convexity": (False, True, True)}
 
 
 def _measured(sampler, latents) -> np.ndarray:
-    return np.stack([metric_values(r) for r in _measure(sampler.decode_mm(latents), sampler.card)])
+    return descriptor_values(_measure(sampler.decode_mm(latents), sampler.card))
 
 
 def _errors(got: np.ndarray, want: np.ndarray, columns) -> dict:

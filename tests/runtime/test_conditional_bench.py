@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from sandgen.catalog.queries import GrainFilter
-from sandgen.model.condition import inside, load_space
+from sandgen.model.condition import descriptor_values, inside, load_space
 from sandgen.model.card import read_card
 from sandgen.runtime.conditional_bench import bench_conditional, markdown_table, paper_boxes, synthetic_reference
 
@@ -20,13 +20,12 @@ def test_paper_boxes_are_the_six_ranges():
 def test_the_reference_is_synths_grains_and_is_cached(tmp_path):
     from sandgen.data.synth import synth_grains
     from sandgen.geometry.metrics import batch_metrics
-    from sandgen.runtime.targeted import metric_values
 
     boxes = {"wide": GrainFilter(d_min=0.1, d_max=0.4)}
     cache = tmp_path / "ref.npz"
     ref = synthetic_reference(40, 9, boxes, cache, keep=5)
     verts, faces = synth_grains(40, 9)
-    want = np.stack([metric_values(m) for m in batch_metrics([(v, faces) for v in verts])])
+    want = descriptor_values(batch_metrics([(v, faces) for v in verts]))
     np.testing.assert_array_equal(ref["values"], want)
     assert ref["vertices"]["wide"].shape[1:] == (600, 3) and len(ref["vertices"]["wide"]) <= 5
     again = synthetic_reference(40, 9, boxes, cache, keep=5)

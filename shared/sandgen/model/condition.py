@@ -49,7 +49,7 @@ class UnreachableBox(ValueError):
 def descriptor_values(rows) -> np.ndarray:
     """(N, 5) float64 raw descriptors (D in mm, not its log) of metric dicts or manifest rows."""
     return np.array([[float(r["D"]), float(r["C"]), float(r["F"]), float(r["E"]), float(r["convexity"])]
-                     for r in rows], dtype=np.float64)
+                     for r in rows], dtype=np.float64).reshape(-1, len(DESCRIPTORS))
 
 
 def tensor_eigenvalues(c, f) -> np.ndarray:

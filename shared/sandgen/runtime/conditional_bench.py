@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from sandgen.catalog.queries import GrainFilter
-from sandgen.model.condition import inside
+from sandgen.model.condition import descriptor_values, inside
 from sandgen.model.fidelity import ks_critical
 from sandgen.paths import PAPER_TABLES
 
@@ -53,12 +53,6 @@ def is_size_box(box: GrainFilter) -> bool:
     return box.d_min is not None or box.d_max is not None
 
 
-def _values(rows: list[dict]) -> np.ndarray:
-    from sandgen.runtime.targeted import metric_values
-
-    return np.stack([metric_values(r) for r in rows]) if rows else np.zeros((0, 5))
-
-
 def synthetic_reference(n: int, seed: int, boxes: dict, cache: Path | None, keep: int = MEMORISATION_GRAINS) -> dict:
     """Descriptors (n, 5) of `sandgen synth --n n --seed seed` and up to `keep` in-box grains' vertices per
     box: {"values", "vertices": {name: (k, 600, 3)}}, read from `cache` (an .npz) when it holds this
@@ -71,7 +65,7 @@ def synthetic_reference(n: int, seed: int, boxes: dict, cache: Path | None, keep
     from sandgen.geometry.metrics import batch_metrics
 
     verts, faces = synth_grains(n, seed)
-    values = _values(batch_metrics([(v, faces) for v in verts]))
+    values = descriptor_values(batch_metrics([(v, faces) for v in verts]))
     kept = {k: verts[np.flatnonzero(inside(values, b))[:keep]] for k, b in boxes.items()}
     if cache is not None:
         cache.parent.mkdir(parents=True, exist_ok=True)
@@ -133,7 +127,7 @@ def bench_conditional(model_dir: Path | None, training_dir: Path, n: int = 200, 
     t0 = time.perf_counter()
     plain = make_grains(sampler, unconditional_n, seed, progress=progress)
     plain_wall = time.perf_counter() - t0
-    plain_values = _values([g.metrics for g in plain])
+    plain_values = descriptor_values([g.metrics for g in plain])
 
     rows = {}
     for i, (name, box) in enumerate(boxes.items()):
@@ -144,7 +138,7 @@ def bench_conditional(model_dir: Path | None, training_dir: Path, n: int = 200, 
             rows[name] = {"box": box.as_params(), "error": str(exc), "ranges": exc.ranges}
             continue
         wall = time.perf_counter() - t0
-        got = _values([g.metrics for g in found.grains])
+        got = descriptor_values([g.metrics for g in found.grains])
         ref = reference["values"][inside(reference["values"], box)]
         hits_plain = int(inside(plain_values, box).sum())
         plain_cost = plain_wall / hits_plain if hits_plain else None

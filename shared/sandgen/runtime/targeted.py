@@ -2,7 +2,7 @@
 
 Each round draws target descriptors inside the box (sandgen.model.condition.draw_targets), samples
 that many grains conditioned on them (the fine band's direction chosen among draws for a shape box,
-closest_band), meshes and measures every one and keeps those inside the box, until n are in or the
+decode_closest_band), meshes and measures every one and keeps those inside the box, until n are in or the
 attempts reach their cap. Where a size is given (the box bounds D, or bounds the shape, whose size is
 then drawn given it), each grain is first scaled to its target D: D is the minimum bounding sphere's
 diameter, so it scales with the grain, and C, F, E and convexity do not change (`fit_size`).
@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sandgen.model.condition import draw_targets, inside
+from sandgen.model.condition import descriptor_values, draw_targets, inside
 from sandgen.runtime.pipeline import Grain, scaled_to, template_faces_for, timed
 from sandgen.runtime.sampler import Sampler
 
@@ -51,32 +51,27 @@ class TargetedResult:
                 f"attempts (yield {100 * self.yield_:.1f} %)")
 
 
-def metric_values(metrics: dict) -> np.ndarray:
-    """(5,) raw descriptors of one grain's metrics, in DESCRIPTORS order (D in mm)."""
-    return np.array([metrics["D"], metrics["C"], metrics["F"], metrics["E"], metrics["convexity"]], np.float64)
-
-
-def closest_band(sampler: Sampler, latents: np.ndarray, targets, rng: np.random.Generator, candidates: int,
-                 faces: np.ndarray) -> np.ndarray:
-    """Latents whose fine-band direction is the one, of `candidates` isotropic draws (the sampled one
-    first), whose decoded grain's C, F, E lie nearest the targets'.
+def decode_closest_band(sampler: Sampler, latents: np.ndarray, targets, rng: np.random.Generator, candidates: int,
+                        faces: np.ndarray) -> np.ndarray:
+    """The grains (n, p, 3) mm of the latents, each with the fine-band direction that is the one, of
+    `candidates` isotropic draws (the sampled one first), whose grain's C, F, E lie nearest the targets'.
 
     The band's direction is drawn, not diffused (sampler.drawn), so the network cannot aim it; the
     roughness it carries moves C, F and E by about 0.02 (docs/experiments.md). Choosing among draws is
-    a resampling of that direction given the target. Latents are returned unchanged when the model
+    a resampling of that direction given the target. The latents are decoded as they are when the model
     has no drawn band, the shape is not given, or `candidates` < 2.
     """
     from sandgen.geometry.metrics import cfe
 
     if sampler.drawn is None or candidates < 2 or not targets.mask[1] or faces is None:
-        return latents
+        return sampler.decode_mm(latents)
     width = sampler.drawn.stop - sampler.drawn.start
     trials = np.repeat(latents[None], candidates, axis=0)
     trials[1:, :, sampler.drawn] = rng.standard_normal((candidates - 1, len(latents), width)).astype(np.float32)
     points = sampler.decode_mm(trials.reshape(-1, latents.shape[1])).reshape(candidates, len(latents), -1, 3)
     got = np.stack(cfe(points.reshape(-1, points.shape[2], 3), faces), axis=-1).reshape(candidates, len(latents), 3)
     best = ((got - targets.values[None, :, 1:4]) ** 2).sum(axis=-1).argmin(axis=0)
-    return trials[best, np.arange(len(latents))]
+    return points[best, np.arange(len(latents))]
 
 
 def make_targeted_grains(
@@ -102,7 +97,7 @@ def make_targeted_grains(
     n : grains wanted; seed : the draw's seed (same seed, same grains); steps, sampler_name, guidance :
     sampling settings (defaults from the card); fit_size : scale each grain to its target D when the
     box bounds D; band_candidates : fine-band directions to choose from when the box bounds the shape
-    (closest_band); max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
+    (decode_closest_band); max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
     batch_size : grains per network call; timings : seconds per stage are added to it.
 
     Returns
@@ -130,8 +125,7 @@ def make_targeted_grains(
             latents = sampler.sample_latents(m, rng, steps, sampler_name, batch_size, progress, cond=targets.cond,
                                              mask=targets.mask, guidance=guidance)
         with timed(timings, "decode"):
-            latents = closest_band(sampler, latents, targets, rng, band_candidates, faces)
-            points = sampler.decode_mm(latents)
+            points = decode_closest_band(sampler, latents, targets, rng, band_candidates, faces)
         if fit_size and targets.sizes_given:
             points = scaled_to(points, targets.values[:, 0])
         for i in range(m):
@@ -142,7 +136,7 @@ def make_targeted_grains(
                 continue
             with timed(timings, "measure"):
                 metrics = grain_metrics(mesh.vertices, mesh.faces, watertight=mesh.watertight)
-            if inside(metric_values(metrics)[None], box)[0]:
+            if inside(descriptor_values([metrics]), box)[0]:
                 result.hits += 1
                 if len(result.grains) < n:
                     result.grains.append(Grain(pts, mesh.vertices, mesh.faces, metrics, mesh.outcome, result.attempts + i))
