@@ -1,8 +1,9 @@
 """Access control of the HTTP API: key dependencies, per-key limits, and the protective middleware.
 
 - `require_key(scope)`: a dependency for mutating routes. 401 without a valid key, 403 for a revoked
-  key or one without the scope, 429 + Retry-After over the key's requests per minute or after too
-  many failed authentications from the address or for the key prefix. Returns the key's row, or
+  key or one without the scope, 429 + Retry-After over the key's requests per minute; a failed
+  authentication gets 429 instead of 401 after too many failures from its address or for the key
+  prefix it tried (a valid key is never refused for those). Returns the key's row, or
   None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
   in the API process without one (sandgen.security.ratelimit.Limiter).
 - `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
@@ -58,8 +59,12 @@ def _client_address(request: Request) -> str:
 
 
 def _failure_buckets(request: Request, token: str | None) -> list[str]:
-    """Rate-limit buckets of failed authentications: the client's address and the key prefix tried."""
-    buckets = [f"authfail:addr:{_client_address(request)}"]
+    """Rate-limit buckets of a failed authentication: a request without a key counts in its address's
+    keyless bucket alone; a wrong key in its address's bucket and in the bucket of the key prefix tried."""
+    address = _client_address(request)
+    if not token:
+        return [f"authmissing:addr:{address}"]
+    buckets = [f"authfail:addr:{address}"]
     prefix = key_prefix(token) if isinstance(token, str) else None
     if prefix:
         buckets.append(f"authfail:prefix:{prefix}")
@@ -72,34 +77,39 @@ def _too_many(decision, detail: str) -> HTTPException:
         "X-RateLimit-Remaining": "0"})
 
 
+def _refuse_failed(request: Request, token: str | None, exc: AuthError) -> HTTPException:
+    """The answer to a failed authentication: 401 (403), or 429 + Retry-After once its address, or the key
+    prefix it tried, has failed more than `SANDGEN_AUTH_FAILURES_PER_MINUTE` times in a minute.
+
+    Only failures are counted, and only failures are refused: a valid key is served whatever its prefix
+    or its address has suffered. Requests without a key are counted apart from wrong keys."""
+    if exc.status != 401:  # a valid secret (revoked, or without the scope): nothing to throttle
+        return HTTPException(status_code=exc.status, detail=exc.message)
+    limiter, failures = request.app.state.limiter, _settings(request).sandgen_auth_failures_per_minute
+    for bucket in _failure_buckets(request, token):
+        decision = limiter.check(bucket, failures)
+        if not decision.allowed:
+            what = "requests without an API key" if not token else "failed authentications"
+            return _too_many(decision, f"more than {failures} {what} in a minute from this address or for this "
+                                       "key prefix: wait before trying again")
+    return HTTPException(status_code=401, detail=exc.message, headers={"WWW-Authenticate": KEY_HEADER})
+
+
 def _check(request: Request, session: Session, token: str | None, scope: str | None) -> ApiKey | None:
     """Authenticate `token` for `scope` and count the request against the key's rate limit.
 
-    Failed authentications (401) are counted per client address and per key prefix: past
-    `SANDGEN_AUTH_FAILURES_PER_MINUTE` in a minute, that address or prefix gets 429 + Retry-After
-    before its key is even checked.
+    The key is checked first, always: a valid key answers to its own rate limit alone. A failed
+    authentication is counted and answered by _refuse_failed.
     """
     settings = _settings(request)
-    limiter = request.app.state.limiter
-    failures = settings.sandgen_auth_failures_per_minute
-    buckets = _failure_buckets(request, token)
-    for bucket in buckets:
-        decision = limiter.check(bucket, failures, count=False)
-        if not decision.allowed:
-            raise _too_many(decision, f"more than {failures} failed authentications in a minute from this "
-                                      "address or for this key prefix: wait before trying again")
     try:
         key = authenticate(session, token, scope)
     except AuthError as exc:
-        if exc.status == 401:
-            for bucket in buckets:
-                limiter.check(bucket, failures)
-        headers = {"WWW-Authenticate": KEY_HEADER} if exc.status == 401 else None
-        raise HTTPException(status_code=exc.status, detail=exc.message, headers=headers) from None
+        raise _refuse_failed(request, token, exc) from None
     if session.dirty:  # last_used_at moved
         session.commit()
     limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
-    decision = limiter.check(key.id, limit)
+    decision = request.app.state.limiter.check(key.id, limit)
     if not decision.allowed:
         raise _too_many(decision, f"rate limit of {limit} requests per minute exceeded for this API key")
     request.state.api_key = key

@@ -126,3 +126,70 @@ def test_failed_authentications_are_throttled_per_address_and_prefix(tmp_path, r
     assert key_prefix(wrong) == key_prefix(token)
     assert by_prefix == [401] * 5 + [429] * 2
     assert legit_elsewhere.status_code == 404  # another key, another address: not throttled
+
+
+# Throttling that cannot be turned against a key's owner: only failures are counted and refused.
+
+PATH_OF_A_KEY = "/assemblies/00000000-0000-4000-8000-000000000000"  # any live key: 404 when authenticated
+
+
+def _wrong(token: str) -> str:
+    """The key with another secret (same public prefix)."""
+    return token[:-4] + ("aaaa" if not token.endswith("aaaa") else "bbbb")
+
+
+@pytest.mark.parametrize("with_redis", [False, True], ids=["in-process", "redis"])
+def test_wrong_secrets_with_a_keys_prefix_do_not_lock_the_key_out(tmp_path, redis_url, with_redis):
+    settings, client_for = _app(tmp_path, sandgen_redis_url=redis_url if with_redis else None,
+                                sandgen_trusted_proxies="10.0.0.0/8")
+    victim = _token(settings)
+    with client_for(client=("10.0.0.1", 40000)) as proxy:
+        flood = [proxy.get(PATH_OF_A_KEY, headers={"X-API-Key": _wrong(victim), "X-Forwarded-For": f"198.51.100.{i}"})
+                 for i in range(12)]
+        served = [proxy.get(PATH_OF_A_KEY, headers={"X-API-Key": victim, "X-Forwarded-For": f"198.51.100.{i}"})
+                  for i in range(3)]
+    assert [r.status_code for r in flood] == [401] * 5 + [429] * 7  # the prefix's failures are refused
+    assert [r.status_code for r in served] == [404] * 3  # its valid key is served, from those addresses too
+
+
+@pytest.mark.parametrize("with_redis", [False, True], ids=["in-process", "redis"])
+def test_failures_from_an_address_do_not_lock_out_its_valid_keys(tmp_path, redis_url, with_redis):
+    from sandgen.catalog.db import session_scope
+    from sandgen.security.keystore import create_key
+
+    settings, client_for = _app(tmp_path, sandgen_redis_url=redis_url if with_redis else None)
+    token = _token(settings)
+    with session_scope(settings) as s:
+        admin = create_key(s, "admin", "admin")[1]
+    with client_for(client=("203.0.113.9", 40000)) as client:  # one address behind a NAT
+        wrong = [client.get(PATH_OF_A_KEY, headers={"X-API-Key": f"sgk_{i:012x}_nonsense"}).status_code
+                 for i in range(8)]
+        keyless = [client.get(PATH_OF_A_KEY).status_code for _ in range(8)]
+        served = [client.get(PATH_OF_A_KEY, headers={"X-API-Key": k}).status_code for k in (token, admin, token)]
+    assert wrong == [401] * 5 + [429] * 3 and keyless == [401] * 5 + [429] * 3
+    assert served == [404, 404, 404]
+
+
+@pytest.mark.parametrize("with_redis", [False, True], ids=["in-process", "redis"])
+def test_keyless_requests_are_counted_apart_from_wrong_keys(tmp_path, redis_url, with_redis):
+    settings, client_for = _app(tmp_path, sandgen_redis_url=redis_url if with_redis else None)
+    token = _token(settings)
+    with client_for(client=("203.0.113.10", 40000)) as client:  # a poller without a key, then one wrong key
+        keyless = [client.get(PATH_OF_A_KEY) for _ in range(7)]
+        wrong = client.get(PATH_OF_A_KEY, headers={"X-API-Key": _wrong(token)})
+    assert [r.status_code for r in keyless] == [401] * 5 + [429] * 2
+    assert "without an API key" in keyless[-1].json()["detail"]
+    assert wrong.status_code == 401  # the wrong key's own count is untouched by the keyless ones
+
+
+def test_in_process_windows_are_forgotten_least_recently_used_first():
+    from sandgen.security.ratelimit import LocalWindow
+
+    window = LocalWindow(max_buckets=3)
+    for bucket in ("a", "b", "c"):
+        window.check(bucket, 2)
+    window.check("a", 2)  # a is full and the most recently used; b is now the least
+    window.check("d", 2)  # one window too many: b goes, a stays
+    assert not window.check("a", 2).allowed  # a still remembers its two requests
+    assert window.check("b", 2).remaining == 1  # b started again (c went to make room)
+    assert len(window) == 3

@@ -14,7 +14,7 @@ import math
 import threading
 import time
 import uuid
-from collections import deque
+from collections import OrderedDict, deque
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -99,14 +99,19 @@ def reset_rate(url: str, key_id: str) -> None:
 class LocalWindow:
     """The same sliding window, in this process (thread-safe): for the embedded mode, or while Redis is down.
 
-    At most `max_buckets` windows are kept; past that, windows with no request in the last window go
-    first, then the oldest (a flood of new client addresses cannot exhaust memory).
+    At most `max_buckets` windows are kept, in order of last use: past that, the least recently used
+    window is forgotten (a flood of new client addresses cannot exhaust memory). Every check costs the
+    same whatever the number of windows (no scan: one dictionary lookup, a move to the end, at most one
+    eviction, and dropping the request times that left the window).
     """
 
     def __init__(self, max_buckets: int = 100_000):
         self.max_buckets = max_buckets
         self._lock = threading.Lock()
-        self._hits: dict[str, deque] = {}
+        self._hits: OrderedDict[str, deque] = OrderedDict()
+
+    def __len__(self) -> int:
+        return len(self._hits)
 
     def check(self, bucket: str, limit: int, window_s: float = WINDOW_S, count: bool = True) -> RateDecision:
         if limit < 1:
@@ -115,8 +120,11 @@ class LocalWindow:
         with self._lock:
             hits = self._hits.get(bucket)
             if hits is None:
-                self._make_room(now, window_s)
+                if len(self._hits) >= self.max_buckets:
+                    self._hits.popitem(last=False)
                 hits = self._hits[bucket] = deque()
+            else:
+                self._hits.move_to_end(bucket)
             while hits and hits[0] <= now - window_s:
                 hits.popleft()
             if len(hits) < limit:
@@ -125,14 +133,6 @@ class LocalWindow:
                 return RateDecision(allowed=True, remaining=limit - len(hits), retry_after_s=0, limit=limit)
             retry = max(1, math.ceil(hits[0] + window_s - now))
             return RateDecision(allowed=False, remaining=0, retry_after_s=retry, limit=limit)
-
-    def _make_room(self, now: float, window_s: float) -> None:
-        if len(self._hits) < self.max_buckets:
-            return
-        for name in [n for n, h in self._hits.items() if not h or h[-1] <= now - window_s]:
-            del self._hits[name]
-        while len(self._hits) >= self.max_buckets:
-            del self._hits[next(iter(self._hits))]
 
 
 class Limiter:

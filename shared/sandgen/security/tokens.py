@@ -1,7 +1,8 @@
 """API key format and hashing.
 
 A key reads `sgk_<prefix>_<secret>`: `prefix` is 12 hex characters, public, stored in clear and used
-to find the key's row; `secret` is 32 random bytes, URL-safe base64 (43 characters). The catalog
+to find the key's row; `secret` is 32 random bytes, URL-safe base64 (43 characters): 256 bits of
+entropy (SECRET_BITS), the public prefix adding none, so a guess is right with chance 2^-256. The catalog
 keeps a per-key random salt and HMAC-SHA256(salt, whole key): a stolen catalog gives no usable key,
 and the check compares digests in constant time.
 """
@@ -16,6 +17,8 @@ from dataclasses import dataclass
 KEY_TAG = "sgk"
 PREFIX_HEX = 12
 SECRET_BYTES = 32
+#: Entropy of a key's secret (the part a guesser must find), bits.
+SECRET_BITS = 8 * SECRET_BYTES
 SALT_BYTES = 16
 #: Longest string accepted as a key before any parsing (a key is 4 + 12 + 1 + 43 = 60 characters).
 MAX_KEY_LENGTH = 128
