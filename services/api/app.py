@@ -15,6 +15,7 @@ from sandgen import __version__
 from sandgen.catalog.db import session_factory, upgrade
 from sandgen.config import MAX_GENERATE_N, Settings
 from services.api.routes import assemblies, grains, health, jobs
+from services.api.routes.docs import install_docs
 from services.api.routes.web import install_web
 from services.api.security import install_security, report_limiter
 from services.worker.dispatch import dispatcher_for
@@ -51,12 +52,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             if worker is not None:
                 worker.stop()
 
-    app = FastAPI(title="sandgen", version=__version__, description=DESCRIPTION, lifespan=lifespan)
+    app = FastAPI(title="sandgen", version=__version__, description=DESCRIPTION, lifespan=lifespan,
+                  docs_url=None, redoc_url=None)  # /docs from local files: services.api.routes.docs
     app.state.settings = settings
     app.state.sessionmaker = session_factory(settings)
     app.state.dispatcher = dispatcher_for(settings)
     install_security(app, settings)  # keys, limits, hosts, CORS, body size, 503 on a lost database
     for module in (health, grains, jobs, assemblies):
         app.include_router(module.router)
+    install_docs(app)  # Swagger UI at /docs, no CDN
     install_web(app)  # the catalog page at /
     return app

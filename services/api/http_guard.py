@@ -7,6 +7,8 @@
   anyone else they are ignored (the peer is the client, in logs and in per-address limits).
 - A request with both `Content-Length` and `Transfer-Encoding` is ambiguous (request smuggling): 400.
 - A query parameter given twice is a 422 (every parameter of this API takes one value).
+- A path with an encoded slash (`%2F`) is a 404: routing sees the decoded path, so
+  `/grains/{id}%2Fmesh` would otherwise reach `/grains/{id}/mesh`; no path of this API holds one.
 """
 
 from __future__ import annotations
@@ -73,6 +75,8 @@ class HttpGuard:
             name = host_name((headers.get("host") or [""])[0])
             if name is None or name not in self.hosts or len(headers.get("host", [])) > 1:
                 return await _refuse(scope, receive, send, 400, "invalid Host header")
+        if b"%2f" in (scope.get("raw_path") or b"").lower():
+            return await _refuse(scope, receive, send, 404, "no such path: a path segment holds an encoded slash (%2F)")
         if "content-length" in headers and "transfer-encoding" in headers:
             return await _refuse(scope, receive, send, 400,
                                  "a request may carry Content-Length or Transfer-Encoding, not both")
@@ -114,6 +118,21 @@ def json_safe(value):
     if isinstance(value, (list, tuple)):
         return [json_safe(v) for v in value]
     return value
+
+
+#: The most characters of a request's own input a 422 says back (a 100 KB input gets no 100 KB answer).
+MAX_ECHO_CHARS = 200
+
+
+def shortened(value, limit: int = MAX_ECHO_CHARS):
+    """A piece of the request to say back in an error: as it is when short, else its first `limit`
+    characters (as JSON text for a list or an object) with how long it was."""
+    if isinstance(value, (int, float, bool)) or value is None:
+        return value
+    text = value if isinstance(value, str) else json.dumps(json_safe(value), ensure_ascii=False, default=str)
+    if len(text) <= limit:
+        return value
+    return f"{text[:limit]}... ({len(text)} characters in all)"
 
 
 def is_json(scope) -> bool:

@@ -43,7 +43,8 @@ def begin(session: Session, key: ApiKey | None, header: str | None, route: str,
     if header is None:
         return None
     owner = key.id if key is not None else idempotency.ANONYMOUS
-    print_ = idempotency.fingerprint(route, body.model_dump(mode="json", exclude_unset=True))
+    # a field sent with its default value (`"steps": null`) asks for what leaving it out asks for
+    print_ = idempotency.fingerprint(route, body.model_dump(mode="json", exclude_defaults=True))
     for _ in range(2):
         try:
             row = idempotency.lookup(session, owner, header, print_)

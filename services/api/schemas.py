@@ -9,6 +9,7 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator
 from pydantic.fields import FieldInfo
 
+from sandgen.catalog.queries import NUMBER
 from sandgen.config import MAX_GENERATE_N
 from sandgen.geometry.io import FORMATS
 
@@ -34,7 +35,6 @@ def printable(value: str | None) -> str | None:
 Text = Annotated[str, AfterValidator(printable)]
 
 _INTEGER = re.compile(r"[+-]?[0-9]+")
-_NUMBER = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
 
 
 def integer_text(value):
@@ -46,7 +46,7 @@ def integer_text(value):
 
 def number_text(value):
     """A query number in JSON's notation (no `1_0`, `nan`, `inf`, `0x10`, spaces)."""
-    if isinstance(value, str) and not _NUMBER.fullmatch(value):
+    if isinstance(value, str) and not NUMBER.fullmatch(value):
         raise ValueError("must be a decimal number")
     return value
 

@@ -33,7 +33,7 @@ from sandgen.security.quota import QuotaError, claim_job
 from sandgen.security.ratelimit import Limiter
 from sandgen.security.tokens import key_prefix
 from services.api.deps import get_session  # the route's own session dependency: one session per request
-from services.api.http_guard import HttpGuard, duplicate_keys, is_json as _is_json, json_safe
+from services.api.http_guard import HttpGuard, duplicate_keys, is_json as _is_json, json_safe, shortened
 
 log = logging.getLogger("sandgen.security")
 
@@ -41,7 +41,7 @@ KEY_HEADER = "X-API-Key"
 #: Seconds a client is told to wait when the catalog database is unreachable.
 DB_RETRY_AFTER_S = 5
 #: Paths never keyed (probes and the API's own documents).
-OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs", "/docs/oauth2-redirect", "/redoc")
+OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs")
 #: Routes of owned objects: they check their viewer against the owner themselves (viewer_key).
 OWNED_PREFIXES = ("/jobs/", "/assemblies/")
 
@@ -244,7 +244,7 @@ class BodySizeLimit:
             repeated = duplicate_keys(body)
             if repeated:
                 return await self._refuse(scope, receive, send, 422, [
-                    {"loc": ["body", key], "msg": "given more than once in one JSON object; give it once",
+                    {"loc": ["body", shortened(key)], "msg": "given more than once in one JSON object; give it once",
                      "type": "value_error"} for key in repeated])
 
         async def replay():
@@ -266,10 +266,16 @@ class BodySizeLimit:
 
 
 def _invalid_request(request: Request, exc: Exception) -> JSONResponse:
-    """FastAPI's 422, with the offending inputs made JSON-safe (NaN or a lone surrogate gave a 500 otherwise)."""
+    """FastAPI's 422, with the offending inputs made JSON-safe (NaN or a lone surrogate gave a 500 otherwise)
+    and cut short (http_guard.shortened): a huge input is not echoed back whole."""
     from fastapi.encoders import jsonable_encoder
 
-    return JSONResponse({"detail": json_safe(jsonable_encoder(exc.errors()))}, status_code=422)
+    errors = json_safe(jsonable_encoder(exc.errors()))
+    for error in errors:
+        if "input" in error:
+            error["input"] = shortened(error["input"])
+        error["loc"] = [shortened(part) for part in error.get("loc", ())]
+    return JSONResponse({"detail": errors}, status_code=422)
 
 
 def _http_error(request: Request, exc: Exception) -> Response:

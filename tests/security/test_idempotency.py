@@ -82,3 +82,20 @@ def test_concurrent_duplicates_on_postgresql_make_one_job(tmp_path, tiny_model_d
         assert [r.status_code for r in answers] == [202] * 8, [r.text for r in answers]
         assert len({r.json()["id"] for r in answers}) == 1
         assert _count(settings, Job) == 1
+
+
+def test_a_default_sent_explicitly_is_the_same_body(catalog_url, tmp_path, tiny_model_dir):
+    settings = Settings(database_url=catalog_url, celery_broker_url=None, sandgen_data_dir=tmp_path,
+                        sandgen_embedded_worker=False, sandgen_model_dir=tiny_model_dir, sandgen_require_keys=True)
+    (alice,) = _keys(settings, "alice")
+    headers = {"X-API-Key": alice, "Idempotency-Key": "defaults-1"}
+    with TestClient(create_app(settings)) as client:
+        first = client.post("/grains:generate", json={"n": 3}, headers=headers)
+        again = client.post("/grains:generate", json={"n": 3, "steps": None, "sampler": None, "cfe": None},
+                            headers=headers)
+        other = client.post("/grains:generate", json={"n": 3, "steps": 5}, headers=headers)
+    assert first.status_code == again.status_code == 202, again.text
+    assert again.json()["id"] == first.json()["id"] and again.headers["Idempotent-Replayed"] == "true"
+    assert other.status_code == 422 and "another request" in other.text  # a value that is no default still differs
+    assert _count(settings, Job) == 1
+    engine_for(settings.catalog_url).dispose()

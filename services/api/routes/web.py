@@ -9,7 +9,7 @@ from pathlib import Path
 
 from fastapi import FastAPI
 from starlette.requests import Request
-from starlette.responses import FileResponse
+from starlette.responses import FileResponse, PlainTextResponse
 from starlette.staticfiles import StaticFiles
 
 STATIC_DIR = Path(__file__).resolve().parents[1] / "static"
@@ -35,9 +35,12 @@ PAGE_HEADERS = {
 
 
 class PageFiles(StaticFiles):
-    """The bundle's files, with the page's security headers."""
+    """The bundle's files, with the page's security headers; a file is served at its own path only
+    (StaticFiles would also serve `/static/app.js/`, its path normalised)."""
 
     async def get_response(self, path: str, scope):
+        if scope["path"].endswith("/"):
+            return PlainTextResponse("Not Found", status_code=404, headers=PAGE_HEADERS)
         response = await super().get_response(path, scope)
         response.headers.update(PAGE_HEADERS)
         return response

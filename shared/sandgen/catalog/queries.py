@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import json
+import re
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -21,6 +22,11 @@ LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index
 _AXES = {"d": ("d", 0.0, None), "c": ("c", 0.0, 1.0), "f": ("f", 0.0, 1.0), "e": ("e", 0.0, 1.0),
          "convexity": ("convexity", 0.0, 1.0)}
 MAX_PAGE = 1000
+#: A number as JSON writes it, in ASCII digits (float() also takes Arabic-Indic, full-width or
+#: mathematical digits, `1_0`, `nan`, `inf` and surrounding Unicode spaces).
+NUMBER = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?")
+#: The spaces a compact range may carry around its parts (ASCII only: a no-break space is refused).
+RANGE_SPACES = " \t"
 #: GET /stats answers exactly when at most this many grains match; above, from a sample of them.
 EXACT_LIMIT = 10_000
 #: Grains a sampled answer reads (about; the sample is whole buckets).
@@ -91,11 +97,11 @@ def parse_range(text: str, axis: str, field: str) -> tuple[float | None, float |
         raise FilterError(f"{field}: the {axis} range must be LO:HI (either side may be empty), got {text!r}", field)
     lo, _, hi = text.partition(":")
     out = []
-    for side, value in (("min", lo.strip()), ("max", hi.strip())):
-        try:
-            out.append(float(value) if value else None)
-        except ValueError:
-            raise FilterError(f"{field}: bound {axis.lower()}_{side} is not a number: {value!r}", field) from None
+    for side, value in (("min", lo.strip(RANGE_SPACES)), ("max", hi.strip(RANGE_SPACES))):
+        if value and not NUMBER.fullmatch(value):
+            raise FilterError(f"{field}: bound {axis.lower()}_{side} is not a decimal number in ASCII digits: "
+                              f"{value!r}", field)
+        out.append(float(value) if value else None)
     return out[0], out[1]
 
 
@@ -117,7 +123,7 @@ def parse_cfe(text: str) -> dict[str, float | None]:
         raise FilterError(f"cfe must be three comma-separated ranges C,F,E like '0.3:0.6,:0.4,0.1:', got {text!r}", "cfe")
     out: dict[str, float | None] = {}
     for axis, part in zip("cfe", parts):
-        part = part.strip()
+        part = part.strip(RANGE_SPACES)
         out[f"{axis}_min"], out[f"{axis}_max"] = parse_range(part, axis.upper(), "cfe") if part else (None, None)
     return out
 
@@ -134,7 +140,7 @@ def parse_box(d: str | None = None, cfe: str | None = None, convexity: str | Non
     for axis, text in (("D", d), ("convexity", convexity)):
         if text is not None:
             name = axis.lower()
-            bounds[f"{name}_min"], bounds[f"{name}_max"] = parse_range(text.strip(), axis, name)
+            bounds[f"{name}_min"], bounds[f"{name}_max"] = parse_range(text.strip(RANGE_SPACES), axis, name)
     return GrainFilter(**bounds).validate()
 
 
