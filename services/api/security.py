@@ -6,8 +6,9 @@
   prefix it tried (a valid key is never refused for those). Returns the key's row, or
   None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
   in the API process without one (sandgen.security.ratelimit.Limiter).
-- `claim_grains(session, key, job_id, n, settings)`: inside the transaction that creates a job, count
-  its grains against the key's queue cap (429 with the figures when over).
+- `claim_grains(session, key, job_id, n, settings, targeted)`: inside the transaction that creates a job,
+  count its worst-case grains sampled against the key's queued-work cap and hourly budget (429 with
+  the figures when over; sandgen.security.quota).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
   reads (when configured), the HTTP guard (services.api.http_guard), CORS, the body-size limit (413),
   JSON-safe error answers, and 503
@@ -185,16 +186,19 @@ def read_access(request: Request) -> None:
         _check(request, session, request.headers.get(KEY_HEADER), "read")
 
 
-def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, settings: Settings) -> None:
-    """Count a new job's n grains against its key's queue cap, in the transaction creating the job.
+def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, settings: Settings,
+                 targeted: bool = False) -> None:
+    """Count a new job of n grains against its key's queued-work cap and hourly budget, in grains sampled
+    (sandgen.security.quota: a targeted job reserves its attempt cap), in the transaction creating the job.
 
-    No-op without a key (keys not required). Raises HTTPException 429 when over the cap; the caller's
+    No-op without a key (keys not required). Raises HTTPException 429 when over; the caller's
     transaction must then be rolled back (FastAPI's session dependency closes it uncommitted).
     """
     if key is None:
         return
     try:
-        claim_job(session, key, job_id, n, settings.sandgen_max_queued_grains)
+        claim_job(session, key, job_id, n, settings.sandgen_max_queued_grains, targeted=targeted,
+                  per_hour=settings.sandgen_max_sampled_per_hour)
     except QuotaError as exc:
         session.rollback()
         raise HTTPException(status_code=429, detail=str(exc)) from None
@@ -296,7 +300,8 @@ _MESSAGE = {"type": "object", "properties": {"detail": {"type": "string"}}, "req
 _KEY_RESPONSES = {
     "401": "No API key, or an invalid one (header X-API-Key)",
     "403": "The API key is revoked or lacks the route's scope",
-    "429": "Over the key's requests per minute (Retry-After says when to come back) or its queued-grain cap",
+    "429": "Over the key's requests per minute (Retry-After says when to come back), its queued-work cap or "
+           "its hourly budget of grains sampled, or too many failed authentications",
 }
 
 

@@ -159,12 +159,13 @@ def request_grains(session, settings, assembly, plan: DeficitPlan) -> tuple[str,
     QuotaError when the owner's cap cannot take the job; ValueError when there is no model.
     """
     from sandgen.catalog.models import JobOwner
-    from sandgen.security.quota import check_room
+    from sandgen.security.quota import check_room, work_units
 
     n = plan.n_generate
     owner = assembly_owner(session, assembly.id)
     if owner is not None:  # checked before the job exists, so a refusal leaves nothing to roll back
-        check_room(session, owner, n, settings.sandgen_max_queued_grains)
+        check_room(session, owner, work_units(n, bool(plan.box)), settings.sandgen_max_queued_grains,
+                   settings.sandgen_max_sampled_per_hour)
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
     params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
               "for_assembly": assembly.id} | ({"box": plan.box} if plan.box else {})

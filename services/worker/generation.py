@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from sqlalchemy import select
 from sqlalchemy.exc import IntegrityError
 
 from sandgen.catalog import jobs
@@ -43,19 +44,42 @@ class BatchSample:
     shortfall: str | None = None
 
 
-def sample_batch(settings: Settings, params: dict, n: int, seed: int, timings: dict | None = None) -> BatchSample:
+#: Seconds between two looks at whether a running batch's job has ended (cancelled, or failed).
+STOP_CHECK_S = 0.5
+
+
+def job_ended_check(settings: Settings, job_id: str, every_s: float = STOP_CHECK_S):
+    """A callable saying whether the job has ended (sandgen.catalog.jobs.ENDED, or is gone): it reads
+    the catalog at most once every `every_s` seconds, and is asked between sampling rounds."""
+    last = [time.monotonic()]  # the batch was started just now, from a live job
+
+    def ended() -> bool:
+        now = time.monotonic()
+        if now - last[0] < every_s:
+            return False
+        last[0] = now
+        with session_scope(settings) as s:
+            status = s.execute(select(Job.status).where(Job.id == job_id)).scalar_one_or_none()
+        return status is None or status in jobs.ENDED
+
+    return ended
+
+
+def sample_batch(settings: Settings, params: dict, n: int, seed: int, timings: dict | None = None,
+                 should_stop=None) -> BatchSample:
     """Generate, mesh and measure n grains of one batch; for a targeted job (params["box"]) only grains
     inside the box, up to the default attempt cap (sandgen.runtime.targeted.make_targeted_grains).
 
     Parameters
     ----------
     params : the job's stored request (model, backend, steps, sampler, box); seed : the batch seed;
-    timings : dict to which the seconds per stage are added.
+    timings : dict to which the seconds per stage are added; should_stop : asked between sampling
+    rounds (job_ended_check), None for never.
 
     Returns
     -------
     BatchSample with n GrainRecords (mesh in mm), sample_index 0..n-1; fewer for a targeted batch
-    that reached its cap.
+    that reached its cap. Raises sandgen.runtime.pipeline.Stopped when should_stop says so.
     """
     from sandgen.runtime import pipeline, targeted
 
@@ -63,10 +87,11 @@ def sample_batch(settings: Settings, params: dict, n: int, seed: int, timings: d
     sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads)
     steps, sampler_name = params.get("steps"), params.get("sampler")
     if not params.get("box"):
-        grains = pipeline.make_grains(sampler, n, seed, steps=steps, sampler_name=sampler_name, timings=timings)
+        grains = pipeline.make_grains(sampler, n, seed, steps=steps, sampler_name=sampler_name, timings=timings,
+                                      should_stop=should_stop)
         return BatchSample([jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains])
     result = targeted.make_targeted_grains(sampler, GrainFilter(**params["box"]), n, seed, steps=steps,
-                                           sampler_name=sampler_name, timings=timings)
+                                           sampler_name=sampler_name, timings=timings, should_stop=should_stop)
     records = [jobs.GrainRecord(i, g.vertices, g.faces, g.metrics) for i, g in enumerate(result.grains)]
     return BatchSample(records, result.attempts, result.hits, result.shortfall(n))
 
@@ -75,11 +100,13 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
     """Run one batch of a job; idempotent on (job, batch).
 
     A targeted batch that reaches its attempt cap stores the grains it found and fails for good with
-    the yield reached (complete_batch's shortfall): a result, not an error, so nothing is raised.
+    the yield reached, and its job with it (complete_batch's shortfall): a result, not an error, so
+    nothing is raised. A batch whose job ends while it runs (cancelled, or failed) stops at its next
+    sampling round and stores nothing (Stopped; complete_batch refuses it all the same).
 
     Returns
     -------
-    Grains inserted, or None when the batch had already finished (a duplicate delivery).
+    Grains inserted, or None when the batch had already finished (a duplicate delivery) or stopped.
 
     Raises
     ------
@@ -92,8 +119,16 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
             return None
         job = s.get(Job, job_id)
         params, n, seed = dict(job.params), batch.n, batch.seed
+    from sandgen.runtime.pipeline import Stopped
+
     timings: dict = {}
-    sample = sample_batch(settings, params, n, seed, timings)
+    try:
+        sample = sample_batch(settings, params, n, seed, timings, job_ended_check(settings, job_id))
+    except Stopped as stop:
+        with session_scope(settings) as s:
+            targeted = bool(params.get("box"))  # `sampled` is a targeted batch's figure
+            jobs.stop_running_batch(s, job_id, batch_index, stop.sampled if targeted else None, stop.hits)
+        return None
     t0 = time.perf_counter()
     meshes = jobs.encode_meshes(sample.records)
     t1 = time.perf_counter()

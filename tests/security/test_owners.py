@@ -15,7 +15,7 @@ from sandgen.catalog.models import ApiKey, Assembly, Grain, Job, JobOwner
 from sandgen.config import Settings
 from sandgen.paths import DEFAULT_MODEL_DIR
 from sandgen.security.keystore import create_key
-from sandgen.security.quota import queued_grains
+from sandgen.security.quota import queued_work
 from sandgen.testing.catalog import ellipsoid_grains
 from sandgen.testing.reliability import record_bad_input
 from services.api.app import create_app
@@ -62,7 +62,7 @@ def _h(keys, name):
 
 def _queued(settings, key_id):
     with session_scope(settings) as s:
-        return queued_grains(s, key_id)
+        return queued_work(s, key_id)
 
 
 def test_deficit_job_is_sized_by_need_owned_and_counted(app):

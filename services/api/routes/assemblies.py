@@ -19,7 +19,7 @@ from sandgen.config import Settings
 from sandgen.model.condition import UnreachableBox
 from sandgen.security import policy
 from sandgen.security.owners import record_assembly_owner, visible
-from sandgen.security.quota import room_left
+from sandgen.security.quota import room_left, work_units
 from services.api import idempotency
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
 from services.api.deps import AssemblyId, DispatcherDep, SessionDep, SettingsDep, unprocessable
@@ -70,11 +70,12 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
                             "(POST /grains:generate) or widen the ranges", "body")
     if key is not None:
         queued, cap = room_left(session, key, settings.sandgen_max_queued_grains)
-        if queued + plan.n_generate > cap:
+        units = work_units(plan.n_generate, bool(plan.box))
+        if queued + units > cap:
             raise HTTPException(status_code=429, detail=(
-                f"this assembly lacks about {plan.deficit} grains, so {plan.n_generate} would be generated; "
-                f"this API key has {queued} grains queued and a cap of {cap}: wait for its jobs to finish "
-                f"or ask for a smaller assembly"))
+                f"this assembly lacks about {plan.deficit} grains, so {plan.n_generate} would be generated, "
+                f"reserving up to {units} grains sampled; this API key's queued work may cost {queued} and its "
+                f"cap is {cap}: wait for its jobs to finish or ask for a smaller assembly"))
 
 
 @router.post("/assemblies", status_code=202, response_model=AssemblyOut, operation_id="create_assembly",

@@ -102,7 +102,7 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
     if box is not None:
         params["box"] = box.as_params()
     job = create_model_generation_job(session, body.n, params, seed, model_dir, settings.sandgen_batch_size)
-    claim_grains(session, key, job.id, body.n, settings)
+    claim_grains(session, key, job.id, body.n, settings, targeted=box is not None)
     out = job_out(session, job, request)
     idempotency.finish(claimed, 202, out)
     session.commit()

@@ -18,6 +18,9 @@ from sandgen.geometry.stats import DESCRIPTOR_KEYS
 #: The Sand Atlas descriptors are nullable: NULL where a grain has none (a mesh with no defined hull).
 METRIC_COLUMNS = {"d": "D", "c": "C", "f": "F", "e": "E", "volume": "volume", "area": "area",
                   "watertight": "watertight", "n_vertices": "n_vertices", **{k: k for k in DESCRIPTOR_KEYS}}
+#: Statuses of a job that has ended before all its batches ran: none of its batches starts or stores
+#: grains any more (a running one stops at its next check, services.worker.generation).
+ENDED = ("cancelled", "failed")
 #: Every column a stored grain row carries, in COPY order.
 ROW_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", *METRIC_COLUMNS,
                "mesh", "created_at", "sample_bucket")
@@ -71,7 +74,7 @@ def _lock_job(session: Session, job_id: str) -> Job | None:
 
 def start_batch(session: Session, job_id: str, batch_index: int, worker: str) -> JobBatch | None:
     """Mark a batch running (attempts + 1) and its job running; None when the batch has already
-    finished (done, failed for good, or cancelled).
+    finished (done, failed for good, or cancelled) or its job has ended (ENDED: the batch is cancelled).
 
     Raises
     ------
@@ -83,7 +86,7 @@ def start_batch(session: Session, job_id: str, batch_index: int, worker: str) ->
         raise LookupError(f"no batch {batch_index} of job {job_id}")
     if batch.status in FINAL_STATUSES:
         return None
-    if job.status == "cancelled":  # a batch requeued or redelivered after its job was cancelled
+    if job.status in ENDED:  # a batch requeued or redelivered after its job was cancelled or failed
         batch.status, batch.finished_at = "cancelled", utcnow()
         return None
     now = utcnow()
@@ -106,7 +109,7 @@ def _refresh_job(session: Session, job: Job) -> None:
     job.batches_failed = by.get("failed", (0, 0))[0]
     job.n_done = int(session.execute(select(func.count()).select_from(Grain).where(Grain.job_id == job.id)).scalar_one())
     job.progress = job.n_done / job.n_requested if job.n_requested else 1.0
-    if job.status == "cancelled":  # final: a batch that was running when it was cancelled only adds grains
+    if job.status in ENDED:  # final: what its batches still do changes only the counts
         return
     if job.status == "queued" and job.batches_done + job.batches_failed > 0:
         job.status, job.started_at = "running", job.started_at or utcnow()
@@ -180,18 +183,22 @@ def complete_batch(session: Session, job_id: str, batch_index: int, grains: list
     meshes : the grains' stored mesh bytes when already encoded (encode_meshes), else encoded here;
     sampled, hits : a targeted batch's grains sampled and grains inside its box;
     shortfall : why a targeted batch has fewer grains than asked (its attempt cap): its grains are
-    stored all the same and the batch fails for good with this error (a deterministic outcome, no retry).
+    stored all the same, the batch fails for good with this error (a deterministic outcome, no retry)
+    and so does its job: its other batches are cancelled (end_job).
 
     Returns
     -------
-    True when the grains were inserted, False when the batch was already done or failed for good (nothing
-    written).
+    True when the grains were inserted, False when the batch was already done or failed for good, or
+    its job has ended (cancelled or failed: nothing is stored after that, the batch is cancelled).
     """
     job = _lock_job(session, job_id)
     batch = session.get(JobBatch, (job_id, batch_index))
     if job is None or batch is None:
         raise LookupError(f"no batch {batch_index} of job {job_id}")
-    if batch.status in ("done", "failed"):
+    if batch.status in FINAL_STATUSES:
+        return False
+    if job.status in ENDED:
+        stop_batch(session, job, batch, sampled, hits)
         return False
     meshes = encode_meshes(grains) if meshes is None else meshes
     now = utcnow()
@@ -203,15 +210,45 @@ def complete_batch(session: Session, job_id: str, batch_index: int, grains: list
         batch.status, batch.error = "done", None
     else:
         _fail_for_good(job, batch, shortfall)
+        end_job(session, job, "failed", now)
     _refresh_job(session, job)
     return True
 
 
+def stop_batch(session: Session, job: Job, batch: JobBatch, sampled: int | None, hits: int | None) -> None:
+    """Record a batch of an ended job that stopped unfinished: cancelled, with the grains it sampled
+    (its work counts against its key's hourly budget, sandgen.security.quota); nothing stored."""
+    batch.status, batch.finished_at = "cancelled", utcnow()
+    batch.sampled, batch.hits = sampled, hits
+    _refresh_job(session, job)
+
+
+def stop_running_batch(session: Session, job_id: str, batch_index: int, sampled: int | None,
+                       hits: int | None) -> None:
+    """stop_batch by ids, when the batch is still running (a worker saw its job end)."""
+    job = _lock_job(session, job_id)
+    batch = session.get(JobBatch, (job_id, batch_index))
+    if job is not None and batch is not None and batch.status == "running":
+        stop_batch(session, job, batch, sampled, hits)
+
+
+def end_job(session: Session, job: Job, status: str, now=None) -> None:
+    """End a job before all its batches ran (`cancelled` or `failed`): its pending batches are cancelled,
+    and its running ones stop at their next check and store nothing (caller's transaction)."""
+    if status not in ENDED:
+        raise ValueError(f"a job ends {' or '.join(ENDED)}, not {status!r}")
+    now = now or utcnow()
+    session.execute(update(JobBatch).where(JobBatch.job_id == job.id, JobBatch.status == "pending")
+                    .values(status="cancelled", finished_at=now))
+    job.status, job.finished_at = status, now
+
+
 def targeted_counts(session: Session, job_id: str) -> tuple[int, int]:
-    """(grains sampled, grains inside the box) summed over a targeted job's finished batches."""
+    """(grains sampled, grains inside the box) summed over a targeted job's finished batches (done or
+    failed: a batch stopped by its job's end adds nothing to them)."""
     sampled, hits = session.execute(
         select(func.coalesce(func.sum(JobBatch.sampled), 0), func.coalesce(func.sum(JobBatch.hits), 0))
-        .where(JobBatch.job_id == job_id)).one()
+        .where(JobBatch.job_id == job_id, JobBatch.status.in_(("done", "failed")))).one()
     return int(sampled), int(hits)
 
 
@@ -227,7 +264,7 @@ def fail_batch(session: Session, job_id: str, batch_index: int, error: str, fina
     batch = session.get(JobBatch, (job_id, batch_index))
     if job is None or batch is None or batch.status in FINAL_STATUSES:
         return
-    if job.status == "cancelled":
+    if job.status in ENDED:
         batch.status, batch.error, batch.finished_at = "cancelled", error[:4000], utcnow()
         _refresh_job(session, job)
         return
@@ -311,8 +348,9 @@ class NotCancellable(Exception):
 
 
 def cancel_job(session: Session, job_id: str, reason: str) -> Job:
-    """Cancel an unfinished job: its pending batches are dropped, a running batch may still finish and
-    store its grains, and the job's grains no longer count as queued. In the caller's transaction.
+    """Cancel an unfinished job: its pending batches are dropped and a running batch stops at its
+    worker's next check, storing nothing (complete_batch refuses grains of an ended job); its work
+    counts as queued until its worker has stopped it (sandgen.security.quota). In the caller's transaction.
 
     Raises
     ------
@@ -323,10 +361,8 @@ def cancel_job(session: Session, job_id: str, reason: str) -> Job:
         raise LookupError(f"no job {job_id}")
     if job.status in FINAL_STATUSES:
         raise NotCancellable(f"job {job_id} is {job.status}")
-    now = utcnow()
-    session.execute(update(JobBatch).where(JobBatch.job_id == job_id, JobBatch.status == "pending")
-                    .values(status="cancelled", finished_at=now))
-    job.status, job.finished_at, job.error = "cancelled", now, reason[:4000]
+    end_job(session, job, "cancelled")
+    job.error = reason[:4000]
     _refresh_job(session, job)
     return job
 

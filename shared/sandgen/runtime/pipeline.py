@@ -14,6 +14,21 @@ from sandgen.runtime.sampler import Sampler, load_sampler
 MAX_TRIES = 5  # redraws of a grain whose meshing fails (or whose D lies outside the model's kept range)
 
 
+class Stopped(Exception):
+    """A draw given up because its `should_stop` said so (its job was cancelled); `sampled` is the
+    grains it had sampled, `hits` those inside the box of a targeted draw (None otherwise)."""
+
+    def __init__(self, sampled: int, hits: int | None = None):
+        super().__init__(f"stopped after {sampled} grains sampled")
+        self.sampled, self.hits = sampled, hits
+
+
+def check_stop(should_stop, sampled: int, hits: int | None = None) -> None:
+    """Raise Stopped when `should_stop` (a callable, or None for never) says to stop."""
+    if should_stop is not None and should_stop():
+        raise Stopped(sampled, hits)
+
+
 @dataclass
 class Grain:
     """One generated grain.
@@ -127,6 +142,7 @@ def make_grains(
     batch_size: int = 128,
     progress: bool = False,
     timings: dict | None = None,
+    should_stop=None,
 ) -> list[Grain]:
     """Sample n grains, mesh and measure each; a grain whose meshing fails, or whose D lies outside the
     model's kept range (kept_d_range), is redrawn.
@@ -136,11 +152,13 @@ def make_grains(
     sampler : a loaded Sampler, or None to load one for `model_dir` with `backend`.
     n : grains; seed : the draw's seed (same seed, same grains); steps, sampler_name : sampling
     settings (defaults from model.json); batch_size : grains per network call; timings : a dict to
-    which the seconds spent per stage are added (sample, decode, mesh, measure; redraws included).
+    which the seconds spent per stage are added (sample, decode, mesh, measure; redraws included);
+    should_stop : a callable asked after sampling and before each grain is meshed (None: never stop).
 
     Returns
     -------
-    n Grains in draw order. Raises RuntimeError if a grain still fails after MAX_TRIES redraws.
+    n Grains in draw order. Raises RuntimeError if a grain still fails after MAX_TRIES redraws,
+    Stopped when should_stop says so.
     Call on the main thread of a process (PyMeshLab).
     """
     from sandgen.geometry.meshing import mesh_points
@@ -153,6 +171,7 @@ def make_grains(
     grains = []
     d_range = kept_d_range(sampler.card)
     for i in tqdm(range(n), desc="meshing", unit="grain", disable=not progress):
+        check_stop(should_stop, n)
         pts = points[i]
         for attempt in range(MAX_TRIES + 1):
             with timed(timings, "mesh"):

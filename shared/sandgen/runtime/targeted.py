@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sandgen.model.condition import descriptor_values, draw_targets, inside
-from sandgen.runtime.pipeline import Grain, scaled_to, template_faces_for, timed
+from sandgen.runtime.pipeline import Grain, check_stop, scaled_to, template_faces_for, timed
 from sandgen.runtime.sampler import Sampler
 
 #: Attempts allowed per grain wanted, by default: a box the model hits less than once in this many
@@ -88,6 +88,7 @@ def make_targeted_grains(
     batch_size: int = 128,
     progress: bool = False,
     timings: dict | None = None,
+    should_stop=None,
 ) -> TargetedResult:
     """Up to n grains inside `box` (a catalog.queries.GrainFilter), from a conditional model.
 
@@ -98,13 +99,15 @@ def make_targeted_grains(
     sampling settings (defaults from the card); fit_size : scale each grain to its target D when the
     box bounds D; band_candidates : fine-band directions to choose from when the box bounds the shape
     (decode_closest_band); max_attempts : grains sampled at most (default ATTEMPTS_PER_GRAIN x n);
-    batch_size : grains per network call; timings : seconds per stage are added to it.
+    batch_size : grains per network call; timings : seconds per stage are added to it; should_stop :
+    a callable asked before each sampling round (None: never stop).
 
     Returns
     -------
     TargetedResult; fewer than n grains when the cap was reached. Raises
     sandgen.model.condition.UnreachableBox for a box without training grains, ValueError for an
-    unconditional model. Call on the main thread of a process (PyMeshLab).
+    unconditional model, sandgen.runtime.pipeline.Stopped when should_stop says so. Call on the main
+    thread of a process (PyMeshLab).
     """
     from sandgen.geometry.meshing import mesh_points
     from sandgen.geometry.metrics import grain_metrics
@@ -117,6 +120,7 @@ def make_targeted_grains(
     result = TargetedResult()
     round_index = 0
     while len(result.grains) < n and result.attempts < cap:
+        check_stop(should_stop, result.attempts, result.hits)
         rng = np.random.default_rng([int(seed), round_index])
         rate = max(result.yield_, 0.5) if result.attempts else 1.0
         m = min(cap - result.attempts, max(MIN_ROUND, math.ceil((n - len(result.grains)) / rate)))

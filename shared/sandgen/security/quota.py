@@ -1,66 +1,148 @@
-"""The cap on grains queued per API key: grains asked for by its unfinished jobs and not yet made."""
+"""What one API key may make the workers do, counted in grains sampled, not in grains asked for.
+
+A grain asked for without a box costs about one grain sampled; with a box (a targeted job) it may cost
+up to sandgen.runtime.targeted.ATTEMPTS_PER_GRAIN of them, the attempt cap, at about the same worker
+CPU each. So a batch reserves its worst case (`work_units`) when it is queued, and a finished one
+counts what it really sampled.
+
+- Queued work: the reserves of the key's pending and running batches, whatever their job's status:
+  a batch still running after its job was cancelled counts until its worker has stopped it. At most
+  the key's `max_queued_grains` (`SANDGEN_MAX_QUEUED_GRAINS`).
+- Hourly work: over the key's jobs made in the last hour, the grains its batches sampled (their
+  reserve while unfinished, nothing for one cancelled before it ran). At most
+  `SANDGEN_MAX_SAMPLED_PER_HOUR`.
+
+A request over either is refused (429) with the figures, before anything is queued.
+"""
 
 from __future__ import annotations
 
-from sqlalchemy import func, select
+from datetime import timedelta
+
+from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from sandgen.catalog.models import ApiKey, JobOwner
-from sandgen.catalog.models import Job
+from sandgen.catalog.models import ApiKey, Job, JobBatch, JobOwner, utcnow
 
-UNFINISHED = ("queued", "running")
+UNFINISHED = ("pending", "running")
+HOUR = timedelta(hours=1)
 
 
 class QuotaError(Exception):
-    """A request that would put a key over its queued-grain cap (the message gives the figures)."""
+    """A request that would put a key over its queued-work cap or its hourly budget (the message gives
+    the figures)."""
 
 
-def queued_grains(session: Session, key_id: str) -> int:
-    """Grains requested and not yet made by the key's queued or running jobs."""
-    total = session.execute(
-        select(func.coalesce(func.sum(Job.n_requested - Job.n_done), 0))
-        .join(JobOwner, JobOwner.job_id == Job.id)
-        .where(JobOwner.api_key_id == key_id, Job.status.in_(UNFINISHED))
-    ).scalar_one()
-    return int(total)
+def attempts_per_grain(targeted: bool) -> int:
+    """Grains sampled, at worst, per grain asked for: the attempt cap of a targeted job, else 1."""
+    if not targeted:
+        return 1
+    from sandgen.runtime.targeted import ATTEMPTS_PER_GRAIN
+
+    return ATTEMPTS_PER_GRAIN
+
+
+def work_units(n: int, targeted: bool) -> int:
+    """The worst-case grains sampled of n grains asked for (a job's or a batch's reserve)."""
+    return n * attempts_per_grain(targeted)
+
+
+def _batch_rows(session: Session, key_id: str, *where):
+    """(targeted, status, n, sampled, started) of the key's batches matching `where`."""
+    rows = session.execute(
+        select(Job.id, Job.params, JobBatch.status, JobBatch.n, JobBatch.sampled, JobBatch.started_at)
+        .join(JobOwner, JobOwner.job_id == Job.id).join(JobBatch, JobBatch.job_id == Job.id)
+        .where(JobOwner.api_key_id == key_id, *where)).all()
+    return [(bool((params or {}).get("box")), status, n, sampled, started)
+            for _, params, status, n, sampled, started in rows]
+
+
+def queued_work(session: Session, key_id: str) -> int:
+    """Grains sampled that the key's pending and running batches may still cost (their reserves)."""
+    return sum(work_units(n, targeted) for targeted, _, n, _, _ in
+               _batch_rows(session, key_id, JobBatch.status.in_(UNFINISHED)))
+
+
+def spent(targeted: bool, status: str, n: int, sampled: int | None, started) -> int:
+    """Grains sampled that one batch costs: its reserve while unfinished, what it sampled once finished
+    (n for an untargeted one), nothing when it never ran."""
+    if status in UNFINISHED:
+        return work_units(n, targeted)
+    if sampled is not None:
+        return int(sampled)
+    return 0 if started is None else n
+
+
+def hourly_work(session: Session, key_id: str) -> int:
+    """Grains sampled (or reserved) by the batches of the key's jobs made in the last hour."""
+    return sum(spent(*row) for row in _batch_rows(session, key_id, Job.created_at >= utcnow() - HOUR))
+
+
+def _lock(session: Session, key: ApiKey) -> None:
+    """Lock the key's row (PostgreSQL), so that concurrent requests of one key are counted one after the other."""
+    session.execute(select(ApiKey.id).where(ApiKey.id == key.id).with_for_update()).scalar_one()
 
 
 def room_left(session: Session, key: ApiKey, default_cap: int, lock: bool = False) -> tuple[int, int]:
-    """(grains queued by the key now, its cap); `lock` locks the key's row first (PostgreSQL)."""
+    """(grains sampled the key's queued work may cost now, its cap); `lock` locks the key's row first."""
     if lock:
-        session.execute(select(ApiKey.id).where(ApiKey.id == key.id).with_for_update()).scalar_one()
-    return queued_grains(session, key.id), key.max_queued_grains or default_cap
+        _lock(session, key)
+    return queued_work(session, key.id), key.max_queued_grains or default_cap
 
 
-def check_room(session: Session, key: ApiKey, n: int, default_cap: int, lock: bool = True) -> int:
-    """Raise QuotaError when n more grains would put the key over its cap; returns grains queued now."""
+def check_room(session: Session, key: ApiKey, units: int, default_cap: int, per_hour: int | None = None,
+               lock: bool = True, what: str | None = None) -> int:
+    """Raise QuotaError when `units` more grains sampled (work_units) would put the key over its queued
+    cap or, given `per_hour`, over its hourly budget; returns the queued work now.
+
+    `what` says in the message what reserves the units (default: "this request").
+    """
     queued, cap = room_left(session, key, default_cap, lock)
-    if queued + n > cap:
-        raise QuotaError(
-            f"this API key has {queued} grains queued; {n} more would exceed its cap of {cap} "
-            f"queued grains: wait for its jobs to finish or ask for fewer")
+    what = what or f"this request reserves up to {units} grains sampled"
+    if queued + units > cap:
+        raise QuotaError(f"{what}; this API key's queued work may cost {queued} grains sampled, and {units} more "
+                         f"would exceed its cap of {cap}: wait for its jobs to finish or ask for fewer")
+    if per_hour is not None:
+        used = hourly_work(session, key.id)
+        if used + units > per_hour:
+            raise QuotaError(f"{what}; this API key's jobs of the last hour have sampled or reserved {used} "
+                             f"grains, and {units} more would exceed its budget of {per_hour} an hour: "
+                             "wait, or ask for fewer")
     return queued
 
 
-def claim_job(session: Session, key: ApiKey, job_id: str, n: int, default_cap: int) -> int:
-    """Record that `key` queued job `job_id` of `n` grains, within its cap (caller's transaction).
+def describe(n: int, targeted: bool) -> str:
+    """What a request of n grains reserves, in words (the start of a QuotaError message)."""
+    units = work_units(n, targeted)
+    if not targeted:
+        return f"this request reserves up to {units} grains sampled ({n} grains)"
+    return (f"this request reserves up to {units} grains sampled ({n} grains inside a box, at up to "
+            f"{attempts_per_grain(True)} attempts each)")
+
+
+def claim_job(session: Session, key: ApiKey, job_id: str, n: int, default_cap: int, targeted: bool = False,
+              per_hour: int | None = None) -> int:
+    """Record that `key` queued job `job_id` of `n` grains, within its cap and budget (caller's transaction).
 
     The key's row is locked first (PostgreSQL), so concurrent requests of one key are counted one
     after the other. Call it in the transaction that creates the job: when it raises, roll back.
 
     Parameters
     ----------
-    key : the authenticated key; n : grains of the new job; default_cap : the cap when the key has none.
+    key : the authenticated key; n : grains of the new job; default_cap : the queued-work cap when the
+    key has none; targeted : the job has a box (it reserves its attempt cap); per_hour : the hourly
+    budget (None: none).
 
     Returns
     -------
-    Grains now queued by the key, this job included.
+    Grains sampled the key's queued work may now cost, this job included.
 
     Raises
     ------
-    QuotaError when the key's queued grains plus n would exceed its cap.
+    QuotaError when the key's queued work plus this job's reserve would exceed its cap or its budget.
     """
-    queued = check_room(session, key, n, default_cap)
+    units = work_units(n, targeted)
+    queued = check_room(session, key, units, default_cap, per_hour, what=describe(n, targeted))
     session.add(JobOwner(job_id=job_id, api_key_id=key.id))
     session.flush()
-    return queued + n
+    return queued + units
