@@ -51,7 +51,8 @@ def grains_csv(rows: list[dict]) -> str:
 
 def write_bundle(out_zip: str | Path, fmt: str, world: list[np.ndarray], faces: list[np.ndarray],
                  container: tuple[np.ndarray, np.ndarray], rows: list[dict], metrics: dict,
-                 edges: list[tuple[int, int, float]], images: dict[str, bytes], manifest: dict) -> Path:
+                 edges: list[tuple[int, int, float]], images: dict[str, bytes], manifest: dict,
+                 extra: dict[str, bytes | str] | None = None) -> Path:
     """Write the bundle zip (replacing `out_zip` only once it is complete).
 
     Parameters
@@ -60,6 +61,7 @@ def write_bundle(out_zip: str | Path, fmt: str, world: list[np.ndarray], faces: 
     container : (vertices, faces) of the container mesh (mm). rows : grains.csv rows (grains_csv).
     metrics : metrics.json content. edges : (i, j, gap_mm) contact graph edges (grain ids i, j).
     images : {name.png: bytes}. manifest : extra manifest fields.
+    extra : further members by name (the DEM decks under dem/), written as given.
     """
     from sandgen.jsonio import to_json
 
@@ -84,6 +86,8 @@ def write_bundle(out_zip: str | Path, fmt: str, world: list[np.ndarray], faces: 
         put("contacts.csv", "i,j,gap_mm\n" + "".join(f"{i},{j},{g!r}\n" for i, j, g in edges))
         for name, data in images.items():
             put(f"sections/{name}", data)
+        for name, data in (extra or {}).items():
+            put(name, data)
         put("manifest.json", to_json({**manifest, "format": fmt, "unit": "mm", "grains": len(world),
                                          "members": members + ["manifest.json"]}))
     tmp.replace(out)

@@ -79,7 +79,9 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
 
 def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt: str, out_zip: str | Path,
                    progress: Callable[[dict], None] | None = None, params: PourParams | None = None,
-                   contact_tol_d: float = am.DEFAULT_CONTACT_TOLERANCE_D, source: dict | None = None) -> dict:
+                   contact_tol_d: float = am.DEFAULT_CONTACT_TOLERANCE_D, source: dict | None = None,
+                   exports: tuple[str, ...] | list[str] = (), clump_accuracy: float | None = None,
+                   clumps_for: Callable[[list[PoolGrain]], list] | None = None) -> dict:
     """Pour a pool of grains into the container and write the bundle.
 
     Parameters
@@ -90,6 +92,10 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     progress : called with {"stage": ..., ...} dicts (each wave of the pour, then the measuring).
     params : pour settings (PourParams defaults). contact_tol_d : contact tolerance, fraction of median D.
     source : description of where the grains came from (goes into the manifest).
+    exports : DEM codes whose decks the bundle carries under dem/ (sandgen.dem.exports.EXPORT_CODES).
+    clump_accuracy : accuracy of the grains' clumps (sandgen.dem.clumps; default DEFAULT_ACCURACY).
+    clumps_for : gives the clumps of the grains used, in the frames of their pool meshes (e.g. read
+        from the catalog); by default each is computed here.
 
     Returns
     -------
@@ -104,6 +110,12 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     fmt = mesh_format(fmt).name
     if not grains:
         raise ValueError("no grains to pour")
+    if exports:
+        from sandgen.dem.clumps import DEFAULT_ACCURACY, check_accuracy
+        from sandgen.dem.exports import check_codes
+
+        exports = check_codes(exports)
+        clump_accuracy = check_accuracy(DEFAULT_ACCURACY if clump_accuracy is None else clump_accuracy)
     params = dataclasses.replace(params or PourParams(), seed=int(seed))
     gm = [_grain_metrics(g) for g in grains]
     local, faces = [], []
@@ -164,6 +176,20 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         "positions": "grains.csv x, y, z: world position (mm) of each grain's volume centroid; qw..qz: "
                      "rotation from the source mesh centred at its centroid",
     }
+    extra = {}
+    if exports:
+        from sandgen.dem.exports import dem_members
+
+        if progress:
+            progress({"stage": "clumps", "grains": len(world)})
+        kept = [grains[i] for i in used_kept]
+        members, summary_ = dem_members(kept, [local[i] for i in used_kept], faces_of=[faces[i] for i in used_kept],
+                                        position=result.position[keep], rotation=result.rotation[keep],
+                                        d_mm=[gm[i]["D"] for i in used_kept], container=container,
+                                        accuracy=clump_accuracy, codes=exports, clumps_for=clumps_for)
+        extra.update(members)
+        out["dem"] = summary_
+        manifest["dem"] = summary_
     write_bundle(out_zip, fmt, world, kfaces, container_mesh(container.radius_mm, container.height_mm, thickness),
-                 rows, out, edges, images, manifest)
+                 rows, out, edges, images, manifest, extra)
     return out

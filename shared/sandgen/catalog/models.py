@@ -231,3 +231,21 @@ class IdempotencyKey(Base):
     status_code: Mapped[int] = mapped_column(Integer)
     response: Mapped[dict] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow, index=True)
+
+
+class GrainClump(Base):
+    """A grain's multi-sphere clump at one accuracy and voxel resolution (sandgen.dem.clumps), kept
+    beside its mesh so that every assembly reusing the grain reads it instead of computing it again.
+    `spheres`: little-endian float64 rows x, y, z, r (mm, the frame of the stored mesh); `errors`:
+    the clump's errors against the mesh (clump_errors)."""
+
+    __tablename__ = "grain_clumps"
+
+    grain_id: Mapped[str] = mapped_column(ForeignKey("grains.id", ondelete="CASCADE"), primary_key=True)
+    #: accuracy x 1000, rounded (an exact key for a float setting)
+    accuracy_milli: Mapped[int] = mapped_column(Integer, primary_key=True)
+    resolution: Mapped[int] = mapped_column(Integer, primary_key=True)
+    n_spheres: Mapped[int] = mapped_column(Integer)
+    spheres: Mapped[bytes] = mapped_column(LargeBinary)
+    errors: Mapped[dict] = mapped_column(JSON, default=dict)
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
