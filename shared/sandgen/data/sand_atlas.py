@@ -17,7 +17,7 @@ import numpy as np
 from sandgen.paths import SAND_ATLAS_DIR
 
 #: name -> Sand Atlas id of the shipped table (file stem of its csv and json).
-REFERENCES = {"ottawa": "ottawa-0000009"}
+REFERENCES = {"ottawa": "ottawa-0000009", "hamburg": "hamburg-0000004"}
 #: descriptor key -> csv column; lengths in the csv are in µm.
 COLUMNS = {
     "axis_major": "Major Axis Length (µm)",
@@ -32,6 +32,12 @@ COLUMNS = {
 _LENGTHS = ("axis_major", "axis_middle", "axis_minor", "equivalent_diameter")
 CITATION = ("The Sand Atlas (Vego et al., arXiv:2502.07235), CC BY 4.0; Ottawa sand scan: "
             "doi:10.1190/segam2012-1263.1")
+#: name -> citation of the shipped table (The Sand Atlas and the table's publication).
+CITATIONS = {
+    "ottawa": CITATION,
+    "hamburg": ("The Sand Atlas (Vego et al., arXiv:2502.07235), CC BY 4.0; Hamburg sand: "
+                "doi:10.1007/s11440-021-01315-5"),
+}
 
 
 @lru_cache(maxsize=len(REFERENCES))
@@ -49,7 +55,7 @@ def _table(name: str) -> tuple[dict, dict]:
         v.setflags(write=False)
     info = {"name": name, "atlas_id": REFERENCES[name], "title": meta.get("title"), "count": int(keep.sum()),
             "dropped": int((~keep).sum()), "microns_per_voxel": float(meta["microns_per_pixel"]),
-            "licence": "CC BY 4.0", "citation": CITATION}
+            "licence": "CC BY 4.0", "citation": CITATIONS[name]}
     return info, out
 
 
