@@ -76,7 +76,7 @@ class HttpGuard:
             if name is None or name not in self.hosts or len(headers.get("host", [])) > 1:
                 return await _refuse(scope, receive, send, 400, "invalid Host header")
         if b"%2f" in (scope.get("raw_path") or b"").lower():
-            return await _refuse(scope, receive, send, 404, "no such path: a path segment holds an encoded slash (%2F)")
+            return await _refuse(scope, receive, send, 404, "Not Found: a path segment holds an encoded slash (%2F)")
         if "content-length" in headers and "transfer-encoding" in headers:
             return await _refuse(scope, receive, send, 400,
                                  "a request may carry Content-Length or Transfer-Encoding, not both")

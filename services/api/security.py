@@ -7,7 +7,7 @@
   None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
   in the API process without one (sandgen.security.ratelimit.Limiter).
 - `claim_grains(session, key, job_id, n, settings, targeted)`: inside the transaction that creates a job,
-  count its worst-case grains sampled against the key's queued-work cap and hourly budget (429 with
+  count its worst-case work units against the key's queued-work cap and hourly budget (429 with
   the figures when over; sandgen.security.quota).
 - `install_security(app, settings)`: call in the app factory before the routers are included: keyed
   reads (when configured), the HTTP guard (services.api.http_guard), CORS, the body-size limit (413),
@@ -188,7 +188,7 @@ def read_access(request: Request) -> None:
 
 def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, settings: Settings,
                  targeted: bool = False) -> None:
-    """Count a new job of n grains against its key's queued-work cap and hourly budget, in grains sampled
+    """Count a new job of n grains against its key's queued-work cap and hourly budget, in work units
     (sandgen.security.quota: a targeted job reserves its attempt cap), in the transaction creating the job.
 
     No-op without a key (keys not required). Raises HTTPException 429 when over; the caller's
@@ -301,7 +301,7 @@ _KEY_RESPONSES = {
     "401": "No API key, or an invalid one (header X-API-Key)",
     "403": "The API key is revoked or lacks the route's scope",
     "429": "Over the key's requests per minute (Retry-After says when to come back), its queued-work cap or "
-           "its hourly budget of grains sampled, or too many failed authentications",
+           "its hourly budget of work units, or too many failed authentications",
 }
 
 

@@ -1,4 +1,5 @@
-"""`sandgen keys create|list|revoke` and `sandgen bench reliability` (reliability and security area)."""
+"""`sandgen keys create|list|revoke` and `sandgen bench reliability|auth-flood|cost` (reliability and
+security area)."""
 
 from __future__ import annotations
 
@@ -96,11 +97,55 @@ def bench_reliability(
         raise typer.Exit(1)
 
 
+def bench_auth_flood(
+    seconds: float = typer.Option(60.0, "--seconds", help="Length of each run."),
+    flood: int = typer.Option(1000, "--flood-per-minute", help="Wrong requests a minute."),
+    victim_rate: float = typer.Option(1.0, "--victim-per-second", help="Requests a second of the valid key."),
+    modes: str = typer.Option("in-process,redis", "--modes", help="Where limits are counted, comma-separated."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """A valid key's latency and 429s while wrong keys flood the API (its prefix, unknown keys, no key,
+    from many addresses and its own), and the in-process limiter's check cost at 100,000 windows."""
+    from services.api.auth_bench import run_auth_flood
+
+    try:
+        report = run_auth_flood(seconds, flood, victim_rate, tuple(m.strip() for m in modes.split(",") if m.strip()))
+    except ValueError as exc:
+        fail(str(exc))
+    lines = [f"{r['limits_counted']}: flood {r['flood']['per_minute']:g}/min; victim {r['victim']['requests']} requests, "
+             f"{r['victim']['served']} served, {r['victim']['refused_429']} x 429, p95 {r['victim']['p95_ms']} ms"
+             for r in report["runs"]]
+    lim = report["limiter"]
+    lines.append(f"limiter at {lim['buckets']} windows: {lim['known_bucket_us']} us a check, "
+                 f"{lim['new_bucket_us']} us for a new window")
+    emit(report, as_json, "\n".join(lines))
+
+
+def bench_cost(
+    n_plain: int = typer.Option(64, "--n-plain", help="Grains of the request without a box."),
+    n_narrow: int = typer.Option(4, "--n-narrow", help="Grains of the request with the narrowest box."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Worker CPU per grain sampled with no box and with the narrowest box the API accepts, and the
+    CPU hours one key can cause in an hour with each (its hourly budget plus its queued-work cap)."""
+    from services.api.cost_bench import run_cost_bench
+
+    report = run_cost_bench(n_plain, n_narrow)
+    h = report["per_key_hour"]
+    emit(report, as_json,
+         f"CPU s per grain sampled: no box {report['plain']['cpu_s_per_sampled']}, narrowest box "
+         f"{report['narrowest']['cpu_s_per_sampled']} (ratio {report['cpu_per_sampled_ratio']}); one key in an "
+         f"hour: {h['plain']['cpu_hours']} CPU h with no box, {h['narrowest']['cpu_hours']} with the narrowest "
+         f"(ratio {report['ratio']})")
+
+
 def register(app: typer.Typer, bench: typer.Typer) -> None:
-    """Add `keys` and `bench reliability`."""
+    """Add `keys`, `bench reliability`, `bench auth-flood` and `bench cost`."""
     keys = typer.Typer(help="API keys of the service: create, list, revoke.", no_args_is_help=True)
     keys.command("create")(keys_create)
     keys.command("list")(keys_list)
     keys.command("revoke")(keys_revoke)
     app.add_typer(keys, name="keys")
     bench.command("reliability")(bench_reliability)
+    bench.command("auth-flood")(bench_auth_flood)
+    bench.command("cost")(bench_cost)

@@ -69,10 +69,11 @@ class Settings(BaseSettings):
         default=10, ge=1, description=("Failed authentications per minute per client address and per key prefix "
                                        "(and, counted apart, requests without a key per address); a valid key is "
                                        "never refused for them."))
-    sandgen_max_queued_grains: int = Field(default=20_000, ge=1, description=(
-        "Queued work per key, in grains sampled: a grain asked for costs 1, or 20 inside a box (its attempt cap)."))
-    sandgen_max_sampled_per_hour: int = Field(default=40_000, ge=1, description=(
-        "Grains sampled (reserved while unfinished) by the jobs one key made in the last hour."))
+    sandgen_max_queued_grains: int = Field(default=100_000, ge=1, description=(
+        "Queued work per key, in work units: a grain asked for costs 1, or up to 60 inside a box (its 20 "
+        "attempts of 3 units: sandgen.security.quota)."))
+    sandgen_max_sampled_per_hour: int = Field(default=100_000, ge=1, description=(
+        "Work units sampled (reserved while unfinished) by the jobs one key made in the last hour."))
     sandgen_redis_url: str | None = Field(
         default=None, description="Redis of the rate limiter; unset = CELERY_BROKER_URL; neither = counted in the API process.")
     sandgen_cors_origins: str = Field(default="", description="Comma-separated CORS origins; empty = no CORS.")

@@ -152,7 +152,7 @@ def test_batch_rows_go_in_at_once_and_a_second_copy_is_refused(catalog_settings,
 
 def test_a_short_targeted_batch_stores_its_grains_and_fails_for_good(catalog_settings, catalog_grains):
     """A targeted batch that reached its attempt cap: its grains stay, it and its job fail with the
-    shortfall, and it never runs or stores again; the other batches still complete."""
+    shortfall, and it never runs or stores again; no other batch of the job runs or stores after it."""
     job_id = _job(catalog_settings, n=8, batch_size=4)
     with session_scope(catalog_settings) as s:
         jobs.start_batch(s, job_id, 0, "w")
@@ -166,12 +166,14 @@ def test_a_short_targeted_batch_stores_its_grains_and_fails_for_good(catalog_set
         jobs.fail_batch(s, job_id, 0, "late crash", final=False)  # a concurrent run that crashed: no retry
     with session_scope(catalog_settings) as s:
         assert s.get(JobBatch, (job_id, 0)).status == "failed"
-        assert jobs.complete_batch(s, job_id, 1, _records(catalog_grains, 4), sampled=4, hits=4) is True
+        assert s.get(JobBatch, (job_id, 1)).status == "cancelled"  # dropped when the job failed
+        assert jobs.start_batch(s, job_id, 1, "w") is None
+        assert jobs.complete_batch(s, job_id, 1, _records(catalog_grains, 4), sampled=4, hits=4) is False
         job = s.get(Job, job_id)
-        assert (job.status, job.n_done, job.batches_done, job.batches_failed) == ("failed", 7, 1, 1)
+        assert (job.status, job.n_done, job.batches_done, job.batches_failed) == ("failed", 3, 0, 1)
         assert job.error == "batch 0: attempt cap reached: 3 of 4"
-        assert jobs.targeted_counts(s, job_id) == (84, 7)
-    assert _grain_count(catalog_settings, job_id) == 7
+        assert jobs.targeted_counts(s, job_id) == (80, 3)
+    assert _grain_count(catalog_settings, job_id) == 3
 
 
 def test_a_targeted_batch_that_found_nothing_inserts_nothing(catalog_settings):

@@ -12,12 +12,13 @@ from conftest import job_row, wait_for
 from sandgen.catalog.db import session_scope
 from sandgen.config import Settings
 from sandgen.runtime.targeted import ATTEMPTS_PER_GRAIN
-from sandgen.security.quota import queued_work
+from sandgen.security.quota import queued_work, work_units
 from sandgen.testing.reliability import record_fault
 
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(300)]
 BATCH = 8  # the cluster's batch size
 CAP = BATCH * ATTEMPTS_PER_GRAIN  # attempts of one targeted batch at most
+RESERVE = work_units(BATCH, True)  # its work units while it runs
 
 
 def _post(cluster, api, box, n: int, seed: int) -> dict:
@@ -66,7 +67,7 @@ def test_cancel_stops_the_running_batch_and_frees_the_quota_when_it_stops(cluste
                      detail={"running_at_cancel": running_at_ack, "queued_at_cancel": queued_at_ack,
                              "batches": [list(b) for b in batches]})
         assert running_at_ack == 1, "the batch finished before the cancel arrived: nothing was in flight"
-        assert queued_at_ack == CAP  # still running: its reserve is still counted
+        assert queued_at_ack == RESERVE  # still running: its reserve is still counted
         assert stored_after == 0
         for field in ("status", "n_done", "attempts", "hits", "batches"):
             assert later[field] == ack.json()[field], (field, later[field], ack.json()[field])

@@ -116,7 +116,7 @@ def test_queued_grain_cap_refuses_with_the_figures(make_client):
     over = client.post("/grains:generate", json={"n": 201}, headers=headers)
     record_bad_input("queue_cap", [over.status_code])
     assert over.status_code == 429
-    assert "may cost 300 grains sampled, and 201 more would exceed its cap of 500" in over.json()["detail"]
+    assert "may cost 300 units, and 201 more would exceed its cap of 500" in over.json()["detail"]
     assert client.post("/grains:generate", json={"n": 200}, headers=headers).status_code == 202
     assert _jobs(settings) == 2
 

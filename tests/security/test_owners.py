@@ -151,7 +151,7 @@ def test_only_the_owner_or_an_admin_sees_and_cancels(app):
     assert run_assembly(aid, settings) == "cancelled"
 
 
-def test_cancelling_a_job_keeps_the_grains_of_its_running_batch(app):
+def test_cancelling_a_job_stores_nothing_of_its_running_batch(app):
     settings, client, keys = app
     r = client.post("/grains:generate", json={"n": 300, "seed": 1}, headers=_h(keys, "bob"))
     job_id = r.json()["id"]
@@ -160,17 +160,18 @@ def test_cancelling_a_job_keeps_the_grains_of_its_running_batch(app):
         assert jobs.start_batch(s, job_id, 0, "test") is not None  # batch 0 is running when the cancel comes
     r = client.post(f"/jobs/{job_id}:cancel", headers=_h(keys, "admin"))
     assert r.status_code == 200 and r.json()["status"] == "cancelled"
-    assert _queued(settings, keys["bob"][0]) == 0
+    assert _queued(settings, keys["bob"][0]) == 128  # the running batch counts until it stops
     records = ellipsoid_grains(128, seed=2, subdivisions=1)
     with session_scope(settings) as s:
-        assert jobs.complete_batch(s, job_id, 0, records)  # the running batch finishes: its grains stay
+        assert not jobs.complete_batch(s, job_id, 0, records)  # it finishes after the cancel: nothing stored
         assert jobs.start_batch(s, job_id, 1, "test") is None  # a redelivered unstarted batch is dropped
     with session_scope(settings) as s:
         job = s.get(Job, job_id)
-        assert job.status == "cancelled" and job.n_done == 128
-        assert s.execute(select(func.count()).select_from(Grain)).scalar_one() == 128
+        assert job.status == "cancelled" and job.n_done == 0
+        assert s.execute(select(func.count()).select_from(Grain)).scalar_one() == 0
         statuses = [b.status for b in jobs.job_batches(s, job_id)]
-    assert statuses == ["done", "cancelled", "cancelled"]
+    assert statuses == ["cancelled", "cancelled", "cancelled"]
+    assert _queued(settings, keys["bob"][0]) == 0
     assert client.post(f"/jobs/{job_id}:cancel", headers=_h(keys, "bob")).status_code == 409
 
 

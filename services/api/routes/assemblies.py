@@ -74,8 +74,8 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
         if queued + units > cap:
             raise HTTPException(status_code=429, detail=(
                 f"this assembly lacks about {plan.deficit} grains, so {plan.n_generate} would be generated, "
-                f"reserving up to {units} grains sampled; this API key's queued work may cost {queued} and its "
-                f"cap is {cap}: wait for its jobs to finish or ask for a smaller assembly"))
+                f"reserving up to {units} work units; this API key's queued work may cost {queued} units, with a "
+                f"cap of {cap}: wait for its jobs to finish or ask for a smaller assembly"))
 
 
 @router.post("/assemblies", status_code=202, response_model=AssemblyOut, operation_id="create_assembly",

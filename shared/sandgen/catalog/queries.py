@@ -99,8 +99,8 @@ def parse_range(text: str, axis: str, field: str) -> tuple[float | None, float |
     out = []
     for side, value in (("min", lo.strip(RANGE_SPACES)), ("max", hi.strip(RANGE_SPACES))):
         if value and not NUMBER.fullmatch(value):
-            raise FilterError(f"{field}: bound {axis.lower()}_{side} is not a decimal number in ASCII digits: "
-                              f"{value!r}", field)
+            raise FilterError(f"{field}: bound {axis.lower()}_{side} is not a number in ASCII digits: {value!r}",
+                              field)
         out.append(float(value) if value else None)
     return out[0], out[1]
 
