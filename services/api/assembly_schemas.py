@@ -7,6 +7,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from sandgen.dem.clumps import ACCURACY_RANGE, DEFAULT_ACCURACY
 from sandgen.geometry.io import DEFAULT_FORMAT
 from services.api.schemas import MeshFormatName, _utc
 
@@ -54,6 +55,9 @@ class ContainerSpec(BaseModel):
     height_mm: float = Field(default=2.5, gt=0.05, le=20.0)
 
 
+ExportCode = Literal["lammps", "liggghts", "yade", "spheres"]
+
+
 class AssemblyRequest(BaseModel):
     """Pour grains of a targeted size and shape into a container and return the settled assembly."""
 
@@ -65,6 +69,13 @@ class AssemblyRequest(BaseModel):
     source: Literal["catalog", "reference"] = "catalog"
     seed: int = Field(default=0, ge=0, le=2**31 - 1, strict=True)
     format: MeshFormatName = Field(default=DEFAULT_FORMAT, description="Mesh format of the bundle.")
+    exports: list[ExportCode] = Field(default_factory=list, max_length=4, description=(
+        "DEM decks the bundle carries under dem/<code>/ (SI units): lammps (data file, molecule files, "
+        "input script), liggghts (multisphere templates, insertion file, input script), yade (a Python "
+        "script), spheres (a CSV of every grain's spheres). Each grain becomes a clump of spheres."))
+    clump_accuracy: float = Field(default=DEFAULT_ACCURACY, ge=ACCURACY_RANGE[0], le=ACCURACY_RANGE[1], description=(
+        "Fraction of each grain's volume its inscribed spheres fill before the clump is matched to the "
+        "grain's volume: higher gives more spheres per grain and a closer surface."))
 
 
 class AssemblyOut(BaseModel):

@@ -70,6 +70,10 @@ def assemble(
     fmt: str = typer.Option("stl", "--format", help="Mesh format of the bundle (any format sandgen writes)."),
     collision: str = typer.Option("convex_hull", "--collision", help="Collision shape: convex_hull | mesh."),
     out: Path = typer.Option(..., "--out", help="Bundle zip to write."),
+    export: str = typer.Option("", "--export", help="DEM decks the bundle carries, comma-separated: "
+                                                    "lammps, liggghts, yade, spheres."),
+    clump_accuracy: float | None = typer.Option(None, "--clump-accuracy",
+                                                help="Clump accuracy in [0.5, 0.99] (default 0.8): more spheres, closer fit."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Pour grains of a targeted size and shape into a cylinder (Blender) and write the bundle zip."""
@@ -93,6 +97,18 @@ def assemble(
         container = Container(diameter_mm=diameter, height_mm=height)
     except ValueError as exc:
         fail(str(exc))
+    from sandgen.dem.clumps import check_accuracy
+    from sandgen.dem.exports import parse_codes
+
+    try:
+        exports = parse_codes(export)
+    except ValueError as exc:
+        fail(f"--export: {exc}")
+    if clump_accuracy is not None:
+        try:
+            check_accuracy(clump_accuracy)
+        except ValueError as exc:
+            fail(f"--clump-accuracy: {exc}")
     t0 = time.time()
     if source == "reference":
         if reference is None:
@@ -105,11 +121,18 @@ def assemble(
     else:
         pool, matching = _catalog_pool(filters, container, seed)
         where = {"source": "catalog"}
+    clumps_for = None
+    if source == "catalog" and exports:
+        from sandgen.config import Settings
+        from services.worker.assembly_job import catalog_clumps_for
+
+        clumps_for = catalog_clumps_for(Settings(), clump_accuracy)
     bar, update = _wave_bar(height, "pour")
     try:
         metrics = build_assembly(pool, container, seed, fmt, out, progress=update,
                                  params=PourParams(collision=collision),
-                                 source={**where, "filters": filters.as_dict(), "matching_grains": matching})
+                                 source={**where, "filters": filters.as_dict(), "matching_grains": matching},
+                                 exports=exports, clump_accuracy=clump_accuracy, clumps_for=clumps_for)
     except (DepositionError, ValueError) as exc:
         bar.close()
         fail(f"assembly failed: {exc}")
@@ -121,7 +144,8 @@ def assemble(
     emit(result, as_json,
          f"wrote {out}: {metrics['grains']} grains, porosity {fmt3(metrics['porosity'])} "
          f"(central {fmt3(metrics['porosity_central'])}), CN {metrics['CN']:.2f}, "
-         f"transitivity {metrics['transitivity']:.3f}, local efficiency {metrics['local_efficiency']:.3f}")
+         f"transitivity {metrics['transitivity']:.3f}, local efficiency {metrics['local_efficiency']:.3f}"
+         + (f"; DEM decks {', '.join(exports)}: {metrics['dem']['spheres']} spheres" if exports else ""))
 
 
 def bench_assembly(
@@ -266,3 +290,6 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     app.command("assemble")(assemble)
     app.command("assembly-plan")(assembly_plan)
     bench.command("assembly")(bench_assembly)
+    from services.cli.dem_bench import bench_clumps
+
+    bench.command("clumps")(bench_clumps)

@@ -267,6 +267,23 @@ def _prepare(s, settings, assembly_id: str) -> dict:
     return {**out, "status": "running"}
 
 
+def catalog_clumps_for(settings, accuracy: float | None):
+    """The clumps of catalog pool grains at `accuracy` (default DEFAULT_ACCURACY): read from the
+    catalog's grain_clumps where stored, else computed there and stored for the next assembly."""
+    from sandgen.catalog.db import session_scope
+    from sandgen.dem.clumps import DEFAULT_ACCURACY
+    from sandgen.dem.store import catalog_clumps
+
+    acc = DEFAULT_ACCURACY if accuracy is None else float(accuracy)
+
+    def clumps_for(grains) -> list:
+        with session_scope(settings) as s:
+            got = catalog_clumps(s, [(g.id, g.vertices, g.faces, g.metrics.get("D")) for g in grains], acc)
+        return [got[g.id] for g in grains]
+
+    return clumps_for
+
+
 def run_assembly(assembly_id: str, settings) -> str:
     """Advance one assembly: pour it, or ask for the grains it lacks.
 
@@ -320,9 +337,13 @@ def run_assembly(assembly_id: str, settings) -> str:
                 row.updated_at = utcnow()
 
     out = bundle_path(settings, assembly_id)
+    exports = tuple(params.get("exports") or ())
+    accuracy = params.get("clump_accuracy")
     try:
         metrics = build_assembly(pool, container, seed, params.get("format", "stl"), out, progress=progress,
-                                 source={"source": source, "filters": filters.as_dict()})
+                                 source={"source": source, "filters": filters.as_dict()}, exports=exports,
+                                 clump_accuracy=accuracy,
+                                 clumps_for=catalog_clumps_for(settings, accuracy) if source == "catalog" else None)
     except (DepositionError, ValueError) as exc:
         return record("failed", str(exc))
     return record("done", metrics=json.loads(to_json(metrics)), path=out)

@@ -24,7 +24,7 @@ import numpy as np
 
 from sandgen.dem.voxels import VoxelGrid, surface_points, voxelize
 
-DEFAULT_ACCURACY = 0.97
+DEFAULT_ACCURACY = 0.8
 ACCURACY_RANGE = (0.5, 0.99)  # inclusive
 DEFAULT_RESOLUTION = 40  # voxels across the largest bounding-box side
 MAX_SPHERES = 400

@@ -2,8 +2,8 @@
 
 - templates/grain_NNNN.txt: each grain's clump in its own frame, one sphere a line (x y z r, m), read
   by `fix particletemplate/multisphere ... spheres file`;
-- insertion.in: one multisphere template per grain (its density set so that the template's mass is
-  the grain's), a discrete distribution taking each once, and `fix insert/pack` filling the
+- insertion.in: one multisphere template per grain with the grain's own mass and inertia tensor
+  (from its mesh; use_density: the grain's volume is mass / density), a discrete distribution taking each once, and `fix insert/pack` filling the
   container with them;
 - in.settle: granular Hertz contacts with friction, gravity, the container's floor and cylinder as
   primitive walls, fix multisphere, thermo, and the run.
@@ -18,11 +18,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from sandgen.dem.model import MM, DemAssembly
+from sandgen.dem.model import DENSITY, MM, DemAssembly
 
 SETTLE_STEPS = 20000
 YOUNG = 5.0e6  # Pa: soft, for a time step a settling run affords
 POISSON = 0.3
+NTRY = 20000  # Monte Carlo tries LIGGGHTS spends on each template's own checks
+
+
+def primes_above(start: int, n: int) -> list[int]:
+    """The n primes after `start` (LIGGGHTS takes prime seeds above 10,000 only)."""
+    out, k = [], start + 1
+    while len(out) < n:
+        if k % 2 and all(k % d for d in range(3, int(k ** 0.5) + 1, 2)):
+            out.append(k)
+        k += 1
+    return out
 
 
 def liggghts_files(a: DemAssembly) -> dict[str, str]:
@@ -30,23 +41,26 @@ def liggghts_files(a: DemAssembly) -> dict[str, str]:
     width = max(4, len(str(len(a.grains))))
     files: dict[str, str] = {}
     templates, parts = [], []
+    seeds = primes_above(15485863, len(a.grains) + 3)
     for k, g in enumerate(a.grains):
         name = f"templates/grain_{k:0{width}d}.txt"
         c, r = g.centres * MM, g.radii * MM
         files[name] = (f"# sandgen grain {k} ({g.source_id}): {len(r)} spheres x y z r, units SI (m)\n"
                        + "".join(f"{x!r} {y!r} {z!r} {rad!r}\n" for (x, y, z), rad in zip(c.tolist(), r.tolist())))
-        templates.append(f"fix tpl{k} all particletemplate/multisphere {15485863 + 2 * k} atom_type 1 "
-                         f"density constant {g.sphere_density()!r} nspheres {len(r)} ntry 1000000 "
-                         f"spheres file {name} scale 1.0 type 1")
+        i = g.local_inertia_si()
+        templates.append(f"fix tpl{k} all particletemplate/multisphere {seeds[k]} atom_type 1 "
+                         f"density constant {DENSITY!r} nspheres {len(r)} ntry {NTRY} spheres file {name} "
+                         f"scale 1.0 type 1 mass {g.mass_kg!r} inertia_tensor {i[0, 0]!r} {i[0, 1]!r} "
+                         f"{i[0, 2]!r} {i[1, 1]!r} {i[1, 2]!r} {i[2, 2]!r} use_density")
         parts.append(f"tpl{k} {1.0 / len(a.grains)!r}")
     r = a.radius_mm * MM
     top = a.wall_height_mm() * MM
     files["insertion.in"] = "\n".join([
         f"# sandgen assembly: {len(a.grains)} multisphere templates (one per grain), units SI (m, kg, s)",
         *templates,
-        f"fix pdd all particledistribution/discrete 32452843 {len(a.grains)} " + " ".join(parts),
+        f"fix pdd all particledistribution/discrete {seeds[-2]} {len(a.grains)} " + " ".join(parts),
         f"region fill cylinder z 0 0 {r * 0.98!r} {0.0!r} {top!r} units box",
-        f"fix ins all insert/pack seed 49979687 distributiontemplate pdd insert_every once overlapcheck yes "
+        f"fix ins all insert/pack seed {seeds[-1]} distributiontemplate pdd insert_every once overlapcheck yes "
         f"orientation random all_in yes particles_in_region {len(a.grains)} region fill",
     ]) + "\n"
     margin = 3.0 * a.d50_mm * MM

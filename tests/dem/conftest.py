@@ -1,0 +1,34 @@
+"""Shared fixtures of the DEM export tests: one real Blender pour of more than 200 grains with its
+LAMMPS, YADE, LIGGGHTS and CSV exports (clumps on a coarse grid, to keep the tests short)."""
+
+from __future__ import annotations
+
+import pytest
+from dem_grains import ellipsoids
+
+ENGINE_CONTAINER = (2.2, 0.55)  # diameter, height (mm): about 230 ellipsoids of D 0.3 mm
+TEST_ACCURACY = 0.6
+TEST_RESOLUTION = 16
+
+
+def coarse_clumps(grains):
+    from sandgen.dem.clumps import make_clump
+
+    return [make_clump(g.vertices, g.faces, TEST_ACCURACY, TEST_RESOLUTION) for g in grains]
+
+
+@pytest.fixture(scope="session")
+def engine_bundle(tmp_path_factory):
+    """(bundle path, metrics) of a pour of at least 200 ellipsoid grains exported to every code."""
+    from sandgen.assembly.deposition import Container, PourParams
+    from sandgen.assembly.pipeline import build_assembly
+    from sandgen.assembly.selection import PoolGrain
+
+    meshes = ellipsoids(330, 0.3, seed=5)
+    pool = [PoolGrain(id=f"e{i}", vertices=v, faces=f) for i, (v, f) in enumerate(meshes)]
+    out = tmp_path_factory.mktemp("dem") / "bundle.zip"
+    container = Container(*ENGINE_CONTAINER)
+    metrics = build_assembly(pool, container, seed=3, fmt="stl", out_zip=out,
+                             params=PourParams(drop_mm=(1.0, 2.0)), exports=("lammps", "liggghts", "yade", "spheres"),
+                             clump_accuracy=TEST_ACCURACY, clumps_for=coarse_clumps)
+    return out, metrics
