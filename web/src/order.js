@@ -58,6 +58,12 @@ function assemblyBody(form) {
   }
   if (f.diameter_mm !== undefined) body.container.diameter_mm = num(f.diameter_mm);
   if (f.height_mm !== undefined) body.container.height_mm = num(f.height_mm);
+  // DEM decks: only the ticked codes, and the clump accuracy only with them
+  const exports = [...form.querySelectorAll("input[name=exports]:checked")].map((box) => box.value);
+  if (exports.length) {
+    body.exports = exports;
+    if (f.clump_accuracy !== undefined) body.clump_accuracy = num(f.clump_accuracy);
+  }
   return body;
 }
 

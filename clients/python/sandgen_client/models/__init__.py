@@ -5,6 +5,7 @@ from .assembly_out_metrics_type_0 import AssemblyOutMetricsType0
 from .assembly_out_params import AssemblyOutParams
 from .assembly_out_status import AssemblyOutStatus
 from .assembly_request import AssemblyRequest
+from .assembly_request_exports_item import AssemblyRequestExportsItem
 from .assembly_request_format import AssemblyRequestFormat
 from .assembly_request_source import AssemblyRequestSource
 from .batch_counts import BatchCounts
@@ -46,6 +47,7 @@ __all__ = (
     "AssemblyOutParams",
     "AssemblyOutStatus",
     "AssemblyRequest",
+    "AssemblyRequestExportsItem",
     "AssemblyRequestFormat",
     "AssemblyRequestSource",
     "BatchCounts",

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.assembly_request_exports_item import AssemblyRequestExportsItem
 from ..models.assembly_request_format import AssemblyRequestFormat
 from ..models.assembly_request_source import AssemblyRequestSource
 from ..types import UNSET, Unset
@@ -31,7 +32,13 @@ class AssemblyRequest:
     """ Pour grains of a targeted size and shape into a container and return the settled assembly.
 
         Attributes:
+            clump_accuracy (float | Unset): Fraction of each grain's volume its inscribed spheres fill before the clump is
+                matched to the grain's volume: higher gives more spheres per grain and a closer surface. Default: 0.8.
             container (ContainerSpec | Unset): Closed-bottom cylinder, mm (the paper's defaults).
+            exports (list[AssemblyRequestExportsItem] | Unset): DEM decks the bundle carries under dem/<code>/ (SI units):
+                lammps (data file, molecule files, input script), liggghts (multisphere templates, insertion file, input
+                script), yade (a Python script), spheres (a CSV of every grain's spheres). Each grain becomes a clump of
+                spheres.
             format_ (AssemblyRequestFormat | Unset): Mesh format of the bundle. Default: AssemblyRequestFormat.STL.
             seed (int | Unset):  Default: 0.
             shape (None | ShapeRange | Unset):
@@ -39,7 +46,9 @@ class AssemblyRequest:
             source (AssemblyRequestSource | Unset):  Default: AssemblyRequestSource.CATALOG.
      """
 
+    clump_accuracy: float | Unset = 0.8
     container: ContainerSpec | Unset = UNSET
+    exports: list[AssemblyRequestExportsItem] | Unset = UNSET
     format_: AssemblyRequestFormat | Unset = AssemblyRequestFormat.STL
     seed: int | Unset = 0
     shape: None | ShapeRange | Unset = UNSET
@@ -54,9 +63,20 @@ class AssemblyRequest:
         from ..models.container_spec import ContainerSpec # noqa: PLC0415
         from ..models.shape_range import ShapeRange # noqa: PLC0415
         from ..models.size_range import SizeRange # noqa: PLC0415
+        clump_accuracy = self.clump_accuracy
+
         container: dict[str, Any] | Unset = UNSET
         if not isinstance(self.container, Unset):
             container = self.container.to_dict()
+
+        exports: list[str] | Unset = UNSET
+        if not isinstance(self.exports, Unset):
+            exports = []
+            for exports_item_data in self.exports:
+                exports_item = exports_item_data.value
+                exports.append(exports_item)
+
+
 
         format_: str | Unset = UNSET
         if not isinstance(self.format_, Unset):
@@ -91,8 +111,12 @@ class AssemblyRequest:
 
         field_dict.update({
         })
+        if clump_accuracy is not UNSET:
+            field_dict["clump_accuracy"] = clump_accuracy
         if container is not UNSET:
             field_dict["container"] = container
+        if exports is not UNSET:
+            field_dict["exports"] = exports
         if format_ is not UNSET:
             field_dict["format"] = format_
         if seed is not UNSET:
@@ -114,6 +138,8 @@ class AssemblyRequest:
         from ..models.shape_range import ShapeRange # noqa: PLC0415
         from ..models.size_range import SizeRange # noqa: PLC0415
         d = dict(src_dict)
+        clump_accuracy = d.pop("clump_accuracy", UNSET)
+
         _container = d.pop("container", UNSET)
         container: ContainerSpec | Unset
         if isinstance(_container,  Unset):
@@ -122,6 +148,18 @@ class AssemblyRequest:
             container = ContainerSpec.from_dict(_container)
 
 
+
+
+        _exports = d.pop("exports", UNSET)
+        exports: list[AssemblyRequestExportsItem] | Unset = UNSET
+        if _exports is not UNSET:
+            exports = []
+            for exports_item_data in _exports:
+                exports_item = AssemblyRequestExportsItem(exports_item_data)
+
+
+
+                exports.append(exports_item)
 
 
         _format_ = d.pop("format", UNSET)
@@ -187,7 +225,9 @@ class AssemblyRequest:
 
 
         assembly_request = cls(
+            clump_accuracy=clump_accuracy,
             container=container,
+            exports=exports,
             format_=format_,
             seed=seed,
             shape=shape,
