@@ -361,13 +361,14 @@ def bench_fidelity_cmd(
     n: int = typer.Option(1536, "--n", help="Grains generated per seed."),
     backend: str = typer.Option("onnx", "--backend", help="onnx | torch"),
     threads: Optional[int] = typer.Option(None, "--threads", help="Compute threads."),
+    c2st_permutations: int = typer.Option(5, "--c2st-permutations", help="Label permutations of the two-sample test's null."),
     readme: Optional[Path] = typer.Option(None, "--readme", help="Write the table into this file's fidelity block."),
     out: Optional[Path] = typer.Option(None, "--out", help="Write the report here as JSON too."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """The fidelity acceptance, measured: per seed the KS of D, C, F, E, V/D^3 and convexity against
-    their 0.1 % critical value, the size statistics against chance's 99.9 % band, the out-of-range count;
-    and the decoder on the validation grains."""
+    """The fidelity acceptance, measured: per seed the KS of D, C, F, E, V/D^3, convexity and true
+    sphericity against their 0.1 % critical value, the size statistics against chance's 99.9 % band,
+    the out-of-range count, the classifier two-sample test; and the decoder on the validation grains."""
     need("torch", "bench fidelity")  # the autoencoder's encoder for the decoder block
     from sandgen.jsonio import to_json
     from sandgen.model.fidelity import markdown_table
@@ -381,7 +382,7 @@ def bench_fidelity_cmd(
         fail(f"{reference} is not a grain folder (make it with: sandgen synth --n 1542 --seed 0 --out {reference})")
     try:
         res = bench_fidelity(model, reference, seed_list, n=n, backend=backend, threads=threads,
-                             progress=progress_enabled())
+                             c2st_permutations=c2st_permutations, progress=progress_enabled())
     except (ValueError, FileNotFoundError, RuntimeError) as exc:
         fail(str(exc))
     table = markdown_table(res)

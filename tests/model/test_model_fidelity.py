@@ -23,7 +23,8 @@ from services.cli.main import app
 def _rows(d, seed=0):
     rng = np.random.default_rng(seed)
     c = rng.uniform(0.3, 0.6, len(d))
-    return [{"D": float(x), "C": float(ci), "F": 0.3, "E": 0.2, "volume": 0.15 * float(x) ** 3, "convexity": 0.9}
+    return [{"D": float(x), "C": float(ci), "F": 0.3, "E": 0.2, "volume": 0.15 * float(x) ** 3, "convexity": 0.9,
+             "sphericity": 0.9}
             for x, ci in zip(d, c)]
 
 
@@ -67,13 +68,15 @@ def test_legacy_split_keeps_the_grains_none_of_whose_clouds_trained():
 def test_bench_fidelity_runs_on_the_tiny_model(tiny_model_dir, grain_folder, tmp_path):
     readme = tmp_path / "README.md"
     readme.write_text("intro\n<!-- fidelity table: begin -->\nold\n<!-- fidelity table: end -->\nrest\n")
-    result = CliRunner().invoke(app, ["bench", "fidelity", "--seeds", "101,102", "--n", "24", "--model",
+    result = CliRunner().invoke(app, ["bench", "fidelity", "--seeds", "101,102", "--n", "24", "--c2st-permutations", "2", "--model",
                                       str(tiny_model_dir), "--reference", str(grain_folder), "--readme",
                                       str(readme), "--json"])
     assert result.exit_code == 0, result.output
     res = json.loads(result.stdout)
     assert [s["seed"] for s in res["seeds"]] == [101, 102]
-    assert set(res["seeds"][0]["checks"]["ks"]) == {"D", "C", "F", "E", "V/D^3", "convexity"}
+    assert set(res["seeds"][0]["checks"]["ks"]) == {"D", "C", "F", "E", "V/D^3", "convexity", "sphericity"}
+    c2st = res["seeds"][0]["checks"]["c2st"]
+    assert c2st["n"] == 24 and c2st["m"] == 48 and c2st["accuracy"] > c2st["bound"]  # tiny grains are told apart
     assert res["decoder"]["grains"] == 10 and res["decoder"]["split"] == "grains"  # 48 grains, 80/20 by grain
     assert res["passed"] is False  # two epochs of training cannot pass
     text = readme.read_text()

@@ -1,13 +1,15 @@
 """The fidelity acceptance: can generated grains be told from the reference, beyond what chance gives?
 
 Per evaluation seed, a generated set is compared with the reference (the training grains):
-1. two-sample KS of D, C, F, E, V/D^3 and convexity below the 0.1 % critical value
+1. two-sample KS of D, C, F, E, V/D^3, convexity and true sphericity below the 0.1 % critical value
    1.949 sqrt((n + m) / (n m));
 2. each of D10, D30, D60, mean, median and std inside the 99.9 % band of the gaps an ideal generator
    shows (sandgen.model.chance);
 3. the count of generated grains outside the reference's D range no larger than the ideal
-   generator's 99.9th percentile.
-An ideal generator passes all of it on one seed about 98.7 % of the time (13 checks at 0.1 %).
+   generator's 99.9th percentile;
+4. where the surface features of both sets are given, the classifier two-sample test
+   (sandgen.model.two_sample) at or below chance's 99.9 % bound.
+An ideal generator passes all of it on one seed about 98.5 % of the time (15 checks at 0.1 %).
 
 The decoder is judged on the validation grains, which the autoencoder never trained on: the
 per-grain D ratio (reconstructed / true) has a median within 1 % of 1 and a standard deviation of at
@@ -23,7 +25,7 @@ import numpy as np
 from sandgen.geometry.stats import size_stats
 
 #: The descriptors whose distributions the KS check compares (V/D^3 = volume / D^3).
-KS_DESCRIPTORS = ("D", "C", "F", "E", "V/D^3", "convexity")
+KS_DESCRIPTORS = ("D", "C", "F", "E", "V/D^3", "convexity", "sphericity")
 #: The size statistics held to the 99.9 % band.
 BAND_STATISTICS = ("D10", "D30", "D60", "mean", "median", "std")
 KS_COEFFICIENT = 1.949  # c(alpha) of the two-sample KS test at alpha = 0.001
@@ -37,27 +39,30 @@ def ks_critical(n: int, m: int) -> float:
 
 
 def descriptor_columns(rows: list[dict]) -> dict[str, np.ndarray]:
-    """The KS descriptors of manifest or metrics rows (which must carry D, C, F, E, volume, convexity)."""
-    missing = [k for k in ("D", "C", "F", "E", "volume", "convexity") if rows and k not in rows[0]]
+    """The KS descriptors of manifest or metrics rows (which must carry D, C, F, E, volume, convexity,
+    sphericity)."""
+    keys = ("D", "C", "F", "E", "volume", "convexity", "sphericity")
+    missing = [k for k in keys if rows and k not in rows[0]]
     if missing:
         raise ValueError(f"the grains lack {', '.join(missing)}: measure them again (sandgen metrics)")
-    col = {k: np.array([float(r[k]) for r in rows]) for k in ("D", "C", "F", "E", "volume", "convexity")}
+    col = {k: np.array([float(r[k]) for r in rows]) for k in keys}
     col["V/D^3"] = col.pop("volume") / col["D"] ** 3
     return col
 
 
-def sample_checks(gen_rows: list[dict], ref_rows: list[dict], chance: dict) -> dict:
-    """The three checks of one generated set against the reference.
+def sample_checks(gen_rows: list[dict], ref_rows: list[dict], chance: dict, c2st: dict | None = None) -> dict:
+    """The checks of one generated set against the reference.
 
     Parameters
     ----------
     gen_rows, ref_rows : metrics rows of the generated and the reference grains.
     chance : chance.chance_gaps of the reference for len(gen_rows) grains (with `gap_999`).
+    c2st : two_sample.classifier_two_sample of the two sets' surface features, or None (not judged).
 
     Returns
     -------
     {"ks": {descriptor: {statistic, bound, passed}}, "size": {statistic: {gap, band, passed}},
-     "out_of_range": {count, bound, passed}, "passed", "failing"}
+     "out_of_range": {count, bound, passed}, "c2st": {accuracy, bound, passed, ...} or None, "passed", "failing"}
     """
     from scipy.stats import ks_2samp
 
@@ -77,9 +82,10 @@ def sample_checks(gen_rows: list[dict], ref_rows: list[dict], chance: dict) -> d
     out_of_range = {"count": outside, "bound": chance["out_of_range_p999"],
                     "passed": outside <= chance["out_of_range_p999"]}
     failing = ([f"KS {k}" for k, v in ks.items() if not v["passed"]] + [k for k, v in size.items() if not v["passed"]]
-               + ([] if out_of_range["passed"] else ["out_of_range"]))
+               + ([] if out_of_range["passed"] else ["out_of_range"])
+               + (["C2ST"] if c2st is not None and not c2st["passed"] else []))
     return {"n_generated": len(gen_rows), "n_reference": len(ref_rows), "ks": ks, "size": size,
-            "out_of_range": out_of_range, "passed": not failing, "failing": failing}
+            "out_of_range": out_of_range, "c2st": c2st, "passed": not failing, "failing": failing}
 
 
 def check_summary(checks: dict) -> dict:
@@ -87,7 +93,8 @@ def check_summary(checks: dict) -> dict:
     return {"passed": checks["passed"], "failing": checks["failing"],
             "ks": {k: v["statistic"] for k, v in checks["ks"].items()},
             "size_gap": {k: v["gap"] for k, v in checks["size"].items()},
-            "out_of_range": checks["out_of_range"]["count"]}
+            "out_of_range": checks["out_of_range"]["count"],
+            "c2st": checks["c2st"]["accuracy"] if checks.get("c2st") else None}
 
 
 def summary_line(label: str, summary: dict) -> str:
@@ -95,7 +102,8 @@ def summary_line(label: str, summary: dict) -> str:
     return (f"{label} {'pass' if summary['passed'] else 'fail'} KS "
             + " ".join(f"{k} {v:.3f}" for k, v in summary["ks"].items())
             + " | " + " ".join(f"{k} {100 * v:+.1f}" for k, v in summary["size_gap"].items())
-            + f" | out of range {summary['out_of_range']}")
+            + f" | out of range {summary['out_of_range']}"
+            + (f" | C2ST {summary['c2st']:.3f}" if summary.get("c2st") is not None else ""))
 
 
 def decoder_checks(true_rows: list[dict], reconstructed_rows: list[dict]) -> dict:
@@ -164,6 +172,9 @@ def markdown_table(report: dict) -> str:
         lines.append(f"| {k} gap | {bands[0]} | " + " | ".join(cells) + " |")
     cells = [f"{s['checks']['out_of_range']['count']} {pf(s['checks']['out_of_range']['passed'])}" for s in seeds]
     lines.append(f"| out of range | <= {seeds[0]['checks']['out_of_range']['bound']:.0f} | " + " | ".join(cells) + " |")
+    if all(s["checks"].get("c2st") for s in seeds):
+        cells = [f"{s['checks']['c2st']['accuracy']:.3f} {pf(s['checks']['c2st']['passed'])}" for s in seeds]
+        lines.append(f"| C2ST accuracy | <= {seeds[0]['checks']['c2st']['bound']:.3f} | " + " | ".join(cells) + " |")
     lines.append("| **seed passes** | all above | " + " | ".join(pf(s["checks"]["passed"]) for s in seeds) + " |")
     dec = report["decoder"]
     b = dec["bounds"]

@@ -1,7 +1,8 @@
 """`sandgen bench fidelity`: the fidelity acceptance (sandgen.model.fidelity) of a model, measured.
 
 Per seed, n grains from the model's default sampler are compared with the reference grains (the
-model's training set); the decoder is judged on the validation grains the autoencoder never saw.
+model's training set), the classifier two-sample test on their surface features among the checks;
+the decoder is judged on the validation grains the autoencoder never saw.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sandgen.model import fidelity
+from sandgen.model import fidelity, two_sample
 from sandgen.model.chance import chance_gaps
 from sandgen.model.evaluation import SIZE_TOLERANCE
 
@@ -49,14 +50,16 @@ def decoder_block(sampler, reference, progress: bool = False) -> dict:
 
 def bench_fidelity(model_dir: Path | None, reference_dir: Path, seeds: list[int], n: int = 1536,
                    backend: str = "onnx", threads: int | None = None, chance_draws: int = fidelity.CHANCE_DRAWS,
-                   progress: bool = False) -> dict:
+                   c2st_permutations: int = 5, keep_grains: bool = False, progress: bool = False) -> dict:
     """The acceptance table's figures: per seed the three checks, and the decoder block.
 
     Parameters
     ----------
     model_dir : the model (None = the shipped one); reference_dir : its training grains (a grain folder
-    whose manifest carries D C F E volume convexity); seeds : evaluation seeds no tuning used; n : grains
-    per seed, with the model's default sampler and steps.
+    whose manifest carries D C F E volume convexity sphericity); seeds : evaluation seeds no tuning used;
+    n : grains per seed, with the model's default sampler and steps; c2st_permutations : label
+    permutations of the two-sample test's null; keep_grains : also return each seed's grains (under
+    the key "grains", for plots).
     """
     from sandgen.data.folder import read_grain_folder
     from sandgen.data.synth import recorded_size_law
@@ -69,11 +72,17 @@ def bench_fidelity(model_dir: Path | None, reference_dir: Path, seeds: list[int]
     ref = read_grain_folder(reference_dir)
     ref_d = np.array([float(r["D"]) for r in ref.manifest])
     chance = chance_gaps(ref_d, n, SIZE_TOLERANCE, size_law=recorded_size_law(ref.meta), draws=chance_draws)
-    per_seed = []
+    ref_features = two_sample.feature_matrix(ref.meshes, progress=progress, desc="reference features")
+    per_seed, kept = [], {}
     for seed in seeds:
         grains = make_grains(sampler, n, seed, progress=progress)
+        features = two_sample.feature_matrix([(g.vertices, g.faces) for g in grains], progress=progress)
+        c2st = two_sample.classifier_two_sample(features, ref_features, permutations=c2st_permutations, seed=seed,
+                                                progress=progress)
         per_seed.append({"seed": seed, "checks": fidelity.sample_checks([g.metrics for g in grains], ref.manifest,
-                                                                        chance)})
+                                                                        chance, c2st)})
+        if keep_grains:
+            kept[seed] = grains
     decoder = decoder_block(sampler, ref, progress)
     return {"model_version": sampler.model_version, "model_dir": str(sampler.model_dir),
             "reference_dir": str(reference_dir), "n": n, "backend": backend,
@@ -81,4 +90,5 @@ def bench_fidelity(model_dir: Path | None, reference_dir: Path, seeds: list[int]
             "chance": {"method": chance["method"], "draws": chance["draws"], "gap_999": chance["gap_999"],
                        "out_of_range_p999": chance["out_of_range_p999"]},
             "seeds": per_seed, "decoder": decoder,
-            "passed": all(s["checks"]["passed"] for s in per_seed) and decoder["passed"]}
+            "passed": all(s["checks"]["passed"] for s in per_seed) and decoder["passed"],
+            **({"grains": kept} if keep_grains else {})}
