@@ -145,22 +145,48 @@ def train_autoencoder(
     reconstruction_loss(torch.zeros(1, 1, 3), torch.zeros(1, 1, 3), loss_kind)  # an unknown loss fails here
     model_dir, run_dir = Path(model_dir), Path(run_dir or Path("runs") / Path(model_dir).name)
     points = load_points(data_dir)
-    n = points.shape[1]
-    template = sphere_template(n)
     ckpt = load_checkpoint(run_dir / CHECKPOINT) if resume else None
+    feats = template_features(model_dir, points.shape[1], ckpt, seed)
+    scale = preprocess.fit_scale(points)
+    data = prepare(points, feats, scale, seed)
+    torch.manual_seed(seed)
+    model = PointAutoencoder(n_points=points.shape[1], in_channels=3 + feats.shape[1])
+    best, history, wall = run_epochs(model, data, feats, epochs, batch_size, lr, loss_kind, ckpt, run_dir, seed,
+                                     max_minutes, progress)
+    model.load_state_dict(best["state"])
+    save_weights(model, model_dir / "autoencoder.pt", half=False)
+    block = point_block(model, data, points, feats, scale, loss_kind, best, history, wall, batch_size, lr, threads)
+    # decoder size calibration: a Chamfer-trained decoder pulls extreme points in, so its grains
+    # come out small in D by a factor measured here on the training split (and reported on the
+    # validation split); sizes in mm are divided by it (C, F, E are scale-free and unaffected)
+    size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
+    update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
+                size_correction=size_correction, n_points=points.shape[1],
+                meshing="ball_pivoting" if loss_kind == "chamfer" else "template", autoencoder={"kind": "point"},
+                training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
+    return block
+
+
+def template_features(model_dir: Path, n: int, ckpt: dict | None, seed: int) -> np.ndarray:
+    """The node2vec features of the template (n, 8): a resumed encoder's own, else computed once per model."""
     if ckpt is not None and "node2vec" in ckpt:
         # a resumed encoder must see the features it was trained with (node2vec is random: a new
         # computation gives other axes), wherever the model directory is
-        feats = ckpt["node2vec"]
         model_dir.mkdir(parents=True, exist_ok=True)
-        np.save(model_dir / "node2vec.npy", feats)
-    else:
-        feats = node2vec.load_or_compute(model_dir / "node2vec.npy", template.faces, n, seed=seed)
-    scale = preprocess.fit_scale(points)
-    data = prepare(points, feats, scale, seed)
+        np.save(model_dir / "node2vec.npy", ckpt["node2vec"])
+        return ckpt["node2vec"]
+    return node2vec.load_or_compute(model_dir / "node2vec.npy", sphere_template(n).faces, n, seed=seed)
 
-    torch.manual_seed(seed)
-    model = PointAutoencoder(n_points=n, in_channels=3 + feats.shape[1])
+
+def run_epochs(model: PointAutoencoder, data: dict, feats: np.ndarray, epochs: int, batch_size: int, lr: float,
+               loss_kind: str, ckpt: dict | None, run_dir: Path, seed: int, max_minutes: float | None,
+               progress: bool) -> tuple[dict, list, float]:
+    """The training loop, one checkpoint per epoch, resumed from `ckpt`.
+
+    Returns
+    -------
+    (best epoch's record with its weights under "state", history, wall seconds)
+    """
     opt = torch.optim.Adam(model.parameters(), lr=lr)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, factor=0.99, patience=5)
     start_epoch, history, wall, best = 0, [], 0.0, None
@@ -201,16 +227,20 @@ def train_autoencoder(
             log.write(f"{record}\n")
         if deadline is not None and time.perf_counter() > deadline:
             break
+    return best, history, wall
 
-    model.load_state_dict(best["state"])
+
+def point_block(model: PointAutoencoder, data: dict, points: np.ndarray, feats: np.ndarray, scale: float,
+                loss_kind: str, best: dict, history: list, wall: float, batch_size: int, lr: float,
+                threads: int) -> dict:
+    """The card's training.autoencoder block of a trained point autoencoder: losses and sizes on both splits."""
     train_eval = evaluate(model, data["train_x"], data["train_y"], loss_kind)
     val_eval = evaluate(model, data["val_x"], data["val_y"], loss_kind)
-    save_weights(model, model_dir / "autoencoder.pt", half=False)
-    block = {
+    return {
         "epochs": history[-1]["epoch"], "best_epoch": best["epoch"], "batch_size": batch_size, "lr": lr,
         "loss": loss_kind, "train_loss": train_eval["loss"], "val_loss": val_eval["loss"],
         "wall_s": round(wall, 1), "threads": threads,
-        "train_clouds": n_train, "val_clouds": len(data["val_x"]),
+        "train_clouds": len(data["train_x"]), "val_clouds": len(data["val_x"]),
         "train_chamfer": train_eval["chamfer"], "val_chamfer": val_eval["chamfer"],
         "train_chamfer_mm2": train_eval["chamfer"] * scale**2, "val_chamfer_mm2": val_eval["chamfer"] * scale**2,
         "val_size_ratio": val_eval["size_ratio"],
@@ -218,15 +248,6 @@ def train_autoencoder(
         "reconstruction": reconstruction_sizes(model, points[data["train_grains"]], feats, scale),
         "reconstruction_validation": reconstruction_sizes(model, points[data["val_grains"]], feats, scale),
     }
-    # decoder size calibration: a Chamfer-trained decoder pulls extreme points in, so its grains
-    # come out small in D by a factor measured here on the training split (and reported on the
-    # validation split); sizes in mm are divided by it (C, F, E are scale-free and unaffected)
-    size_correction = 1.0 / block["reconstruction"]["D_ratio_median"]
-    update_card(model_dir, preset=preset, dataset_hash=preprocess.dataset_hash(points), scale_mm=scale,
-                size_correction=size_correction, n_points=n,
-                meshing="ball_pivoting" if loss_kind == "chamfer" else "template", autoencoder={"kind": "point"},
-                training={"data": str(data_dir), "grains": len(points), "autoencoder": block})
-    return block
 
 
 def _train_radial(data_dir: Path, model_dir: Path, preset: str, seed: int, band_start: int | None) -> dict:
