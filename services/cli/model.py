@@ -59,7 +59,7 @@ def train_diffusion_cmd(
     lr: Optional[float] = typer.Option(None, help="Override the preset's learning rate."),
     latent_scale: Optional[str] = typer.Option(None, help="Override the preset's latent scaling: scalar or channel."),
     min_snr_gamma: Optional[float] = typer.Option(None, help="Weight the noise loss by min(SNR, gamma) / SNR (0: unweighted)."),
-    band_direction: Optional[str] = typer.Option(None, help="Radial fine band's direction: drawn at sampling time or diffused."),
+    band_direction: Optional[str] = typer.Option(None, help="Radial fine band's direction: diffused, drawn isotropic at sampling time, or neighbour (a training grain's near the sampled coarse form)."),
     denoiser_channels: Optional[int] = typer.Option(None, help="Latent channels the MLP denoiser reads (default: the modelled ones)."),
     weights: Optional[str] = typer.Option(None, help="Weights written to denoiser.pt: ema or raw (the last step's)."),
     conditional: Optional[bool] = typer.Option(None, "--conditional/--unconditional", help="Condition the denoiser on D, C, F, E and convexity (default: as the preset says)."),

@@ -27,6 +27,10 @@ LATENT_MEAN = "latent_mean.npy"  # (784,) float32 per-channel mean of the traini
 LATENT_STD = "latent_std.npy"  # (784,) float32 per-channel scale (latent_scale "channel")
 LATENT_CLIP = "latent_clip.npy"  # (2, 784) float32 per-channel min and max of the scaled training latents
 CONDITION_REFERENCE = "condition_reference.npy"  # (N, 5) float64 raw descriptors of the training grains
+BAND_LIBRARY = "band_library.npy"  # (N, rank + 1) float32 training latents whose band directions `neighbour` draws
+#: How a radial latent's fine-band direction is made: diffused with the rest, drawn isotropic at
+#: sampling time, or taken from a training grain near the sampled coarse form (sandgen.runtime.sampler).
+BAND_DIRECTIONS = ("diffused", "drawn", "neighbour")
 #: Per-channel scales below this fraction of the largest are raised to it ("channel" scaling).
 CHANNEL_FLOOR = 1e-3
 
@@ -125,6 +129,7 @@ class Latents:
 
     x0: torch.Tensor
     drawn: slice | None
+    band_direction: str
     latent_scale: str
     latent_std: float | np.ndarray
     clip: bool
@@ -155,14 +160,19 @@ def trained_autoencoder(model_dir: Path, data_dir: Path) -> tuple[dict, np.ndarr
 
 def training_latents(model_dir: Path, card: dict, points: np.ndarray, dcfg: dict, band_direction: str | None,
                      latent_scale: str | None) -> Latents:
-    """Encode the grains, zero a drawn band's direction, scale per the preset; write the scaling files."""
+    """Encode the grains, zero a band direction that sampling makes, scale per the preset; write the
+    scaling files (and, for `neighbour`, the training latents the directions come from)."""
     z = encode_grains(model_dir, points)
     band_direction = band_direction or dcfg.get("band_direction", "diffused")
-    if band_direction not in ("drawn", "diffused"):
-        raise ValueError(f"unknown band_direction {band_direction!r} (drawn or diffused)")
-    drawn = drawn_channels(card) if band_direction == "drawn" else None
-    if drawn is not None:
-        z[:, drawn] = 0.0  # the band's direction is drawn at sampling time, not diffused
+    if band_direction not in BAND_DIRECTIONS:
+        raise ValueError(f"unknown band_direction {band_direction!r} ({', '.join(BAND_DIRECTIONS)})")
+    drawn = drawn_channels(card) if band_direction != "diffused" else None
+    if drawn is None:
+        band_direction = "diffused"  # a latent without a fine band
+    else:
+        if band_direction == "neighbour":
+            np.save(model_dir / BAND_LIBRARY, z[:, : drawn.stop].astype(np.float32))
+        z[:, drawn] = 0.0  # the band's direction is made at sampling time, not diffused
     latent_scale = latent_scale or dcfg.get("latent_scale", "scalar")
     latent_mean, latent_std = latent_scaling(z, latent_scale)
     np.save(model_dir / LATENT_MEAN, latent_mean)
@@ -172,7 +182,7 @@ def training_latents(model_dir: Path, card: dict, points: np.ndarray, dcfg: dict
     clip = dcfg.get("clip") == "training_range"
     if clip:
         np.save(model_dir / LATENT_CLIP, np.stack([x0.min(0), x0.max(0)]).astype(np.float32))
-    return Latents(torch.from_numpy(x0), drawn, latent_scale, latent_std, clip)
+    return Latents(torch.from_numpy(x0), drawn, band_direction, latent_scale, latent_std, clip)
 
 
 def training_condition(model_dir: Path, data_dir: Path, dcfg: dict, preset: str, conditional: bool | None,
@@ -341,7 +351,8 @@ def write_card(model_dir: Path, data_dir: Path, preset: str, cfg: dict, card: di
                 latent_clip=LATENT_CLIP if latents.clip else None, d_range_mm=training_d_range(data_dir),
                 denoiser=denoiser_cfg,
                 diffusion={"timesteps": dcfg["timesteps"], "schedule": "linear", "objective": "eps + learned variance v, hybrid loss (lambda 0.001)",
-                           "band_direction": "drawn" if latents.drawn is not None else "diffused"},
+                           "band_direction": latents.band_direction},
+                band_library=BAND_LIBRARY if latents.band_direction == "neighbour" else None,
                 training={"data": str(data_dir), "diffusion": block},
                 condition=({"descriptors": list(DESCRIPTORS), "features": list(FEATURES), "mean": space.mean.tolist(), "std": space.std.tolist(),
                             "reference": CONDITION_REFERENCE, "drop_each": condition["drop_each"],

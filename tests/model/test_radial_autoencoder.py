@@ -109,3 +109,28 @@ def test_the_fine_band_is_split_into_amplitude_and_direction_and_comes_back(grai
     assert torch.allclose(model.decode(z2), model.decode(z), atol=1e-6)
     with pytest.raises(ValueError, match="band_start"):
         fit_radial(points, scale, seed=0, band_start=0)
+
+
+def test_neighbour_band_directions_come_from_the_nearest_training_grains(grain_folder, tmp_path):
+    from sandgen.runtime.sampler import NEIGHBOURS
+
+    model_dir = tmp_path / "model"
+    train_autoencoder(grain_folder, model_dir, preset="cpu", band_start=5, progress=False)
+    train_diffusion(grain_folder, model_dir, preset="cpu", run_dir=tmp_path / "runs", steps=4, batch_size=8,
+                    band_direction="neighbour", progress=False)
+    export_model(model_dir)
+    card = read_card(model_dir)
+    assert card["diffusion"]["band_direction"] == "neighbour" and card["denoiser"]["channels"] == 6
+    library = np.load(model_dir / card["band_library"])
+    assert library.shape == (48, 38)  # every training grain: 5 coarse channels, the amplitude, 32 of direction
+    sampler = load_sampler(model_dir)
+    z = sampler.sample_latents(16, np.random.default_rng(0), steps=3, sampler="ddim")
+    keys = (library[:, :5] - sampler.latent_mean[:5]) / sampler.latent_std[:5]
+    for row in z:
+        near = np.argsort((((row[:5] - sampler.latent_mean[:5]) / sampler.latent_std[:5] - keys) ** 2).sum(1))[:NEIGHBOURS]
+        assert any(np.allclose(row[6:38], library[i, 6:38]) for i in near)
+    three = sampler.band_directions(z[:2], np.random.default_rng(1), 3)
+    assert three.shape == (3, 2, 32) and not np.allclose(three[0, 0], three[1, 0])  # drawn without repeats
+    with pytest.raises(ValueError, match="band_direction"):
+        train_diffusion(grain_folder, model_dir, preset="cpu", run_dir=tmp_path / "r2", steps=1, band_direction="copied",
+                        progress=False)

@@ -156,6 +156,10 @@ def guided(denoise, scale: float):
     return run
 
 
+#: Training grains nearest a sampled coarse form among which `neighbour` draws the fine-band direction.
+NEIGHBOURS = 4
+
+
 class Sampler:
     """Grains from a trained model directory.
 
@@ -178,8 +182,14 @@ class Sampler:
         self.latent_std = _load_npy(self.model_dir / std).astype(np.float32) if isinstance(std, str) else np.float32(std)
         box = self.card.get("latent_clip")  # the training latents' range per channel, scaled
         self.clip = tuple(_load_npy(self.model_dir / box).astype(np.float32)) if box else None
-        drawn = self.card["diffusion"].get("band_direction") == "drawn"
-        self.drawn = drawn_channels(self.card) if drawn else None
+        self.band_direction = self.card["diffusion"].get("band_direction", "diffused")
+        self.drawn = drawn_channels(self.card) if self.band_direction in ("drawn", "neighbour") else None
+        self.band_keys = self.band_values = None
+        if self.band_direction == "neighbour":  # the training latents: coarse form (scaled) -> band direction
+            library = _load_npy(self.model_dir / self.card["band_library"]).astype(np.float32)
+            b = self.drawn.start - 1
+            self.band_keys = (library[:, :b] - self.latent_mean[:b]) / self.latent_std[:b]
+            self.band_values = library[:, self.drawn]
         try:
             self.condition = load_space(self.model_dir, self.card)
         except ValueError as exc:
@@ -217,11 +227,31 @@ class Sampler:
                 kwargs = None if cond is None else {"cond": cond[start:start + b], "mask": np.ascontiguousarray(mask[start:start + b])}
                 x0 = fn(denoise, self.diffusion, (b, 784), rng, steps=steps, clip=self.clip, model_kwargs=kwargs)
                 z = x0 * self.latent_std + self.latent_mean
-                if self.drawn is not None:  # an isotropic direction for the fine band (its length is ignored)
-                    z[:, self.drawn] = rng.standard_normal((b, self.drawn.stop - self.drawn.start)).astype(np.float32)
+                if self.drawn is not None:
+                    z[:, self.drawn] = self.band_directions(z, rng, 1)[0]
                 out.append(z)
                 bar.update(b)
         return np.concatenate(out).astype(np.float32) if out else np.zeros((0, 784), np.float32)
+
+    def band_directions(self, z: np.ndarray, rng: np.random.Generator, count: int) -> np.ndarray:
+        """(count, n, width) fine-band directions for latents z (n, 784) whose coarse channels are sampled
+        (their length is ignored: the amplitude channel sets it).
+
+        `drawn`: isotropic draws. `neighbour`: the directions of `count` training grains drawn at random,
+        without repeats, among the max(NEIGHBOURS, count) whose scaled coarse channels lie nearest z's:
+        a training grain's fine structure (facets, edges, pits) on a coarse form close to its own.
+        """
+        width = self.drawn.stop - self.drawn.start
+        if self.band_direction == "drawn":
+            return rng.standard_normal((count, len(z), width)).astype(np.float32)
+        b = self.drawn.start - 1
+        keys = (z[:, :b] - self.latent_mean[:b]) / self.latent_std[:b]
+        dist = (keys**2).sum(1)[:, None] - 2.0 * keys @ self.band_keys.T + (self.band_keys**2).sum(1)[None]
+        k = min(max(NEIGHBOURS, count), len(self.band_keys))
+        near = np.argpartition(dist, k - 1, axis=1)[:, :k]
+        pick = np.argsort(rng.random(near.shape), axis=1)[:, :count]  # count of the k, at random
+        chosen = np.take_along_axis(near, pick, axis=1)  # (n, count)
+        return np.ascontiguousarray(self.band_values[chosen.T])
 
     def decode_mm(self, latents: np.ndarray, batch_size: int = 512) -> np.ndarray:
         """(n, 784) latents -> (n, n_points, 3) float32 points in mm.

@@ -54,7 +54,8 @@ class TargetedResult:
 def decode_closest_band(sampler: Sampler, latents: np.ndarray, targets, rng: np.random.Generator, candidates: int,
                         faces: np.ndarray) -> np.ndarray:
     """The grains (n, p, 3) mm of the latents, each with the fine-band direction that is the one, of
-    `candidates` isotropic draws (the sampled one first), whose grain's C, F, E lie nearest the targets'.
+    `candidates` directions (the sampled one first, then the sampler's band_directions), whose grain's
+    C, F, E lie nearest the targets'.
 
     The band's direction is drawn, not diffused (sampler.drawn), so the network cannot aim it; the
     roughness it carries moves C, F and E by about 0.02 (docs/experiments.md). Choosing among draws is
@@ -65,9 +66,8 @@ def decode_closest_band(sampler: Sampler, latents: np.ndarray, targets, rng: np.
 
     if sampler.drawn is None or candidates < 2 or not targets.mask[1] or faces is None:
         return sampler.decode_mm(latents)
-    width = sampler.drawn.stop - sampler.drawn.start
     trials = np.repeat(latents[None], candidates, axis=0)
-    trials[1:, :, sampler.drawn] = rng.standard_normal((candidates - 1, len(latents), width)).astype(np.float32)
+    trials[1:, :, sampler.drawn] = sampler.band_directions(latents, rng, candidates - 1)
     points = sampler.decode_mm(trials.reshape(-1, latents.shape[1])).reshape(candidates, len(latents), -1, 3)
     got = np.stack(cfe(points.reshape(-1, points.shape[2], 3), faces), axis=-1).reshape(candidates, len(latents), 3)
     best = ((got - targets.values[None, :, 1:4]) ** 2).sum(axis=-1).argmin(axis=0)
