@@ -42,7 +42,10 @@ def served(tmp_path_factory, tiny_model_dir):
         with scratch_postgres("test_fuzz") as url:
             settings = Settings(database_url=url, celery_broker_url=broker.url, sandgen_data_dir=tmp,
                                 sandgen_model_dir=tiny_model_dir, sandgen_require_keys=True,
-                                sandgen_rate_limit_per_minute=100_000)
+                                sandgen_rate_limit_per_minute=100_000,
+                                # the fuzzer asks every operation without a key, many times a minute from
+                                # one address: it checks the 401, not the throttle (tests/security does)
+                                sandgen_auth_failures_per_minute=100_000)
             upgrade(url)
             seed_catalog(settings, ellipsoid_grains(40, seed=11), batch_size=16)
             with session_scope(settings) as s:

@@ -29,7 +29,7 @@ from sandgen.catalog.models import ApiKey, Job, JobBatch, JobOwner, utcnow
 
 UNFINISHED = ("pending", "running")
 #: Work units of one grain sampled for a box: `sandgen bench cost` measures a targeted grain sampled
-#: at 2.7 times the worker CPU of one sampled without a box (README, "Cost of a request").
+#: at 2.1 to 2.7 times the worker CPU of one sampled without a box (README, "Cost of a request").
 TARGETED_COST = 3
 HOUR = timedelta(hours=1)
 
