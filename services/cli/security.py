@@ -26,7 +26,7 @@ def keys_create(
     name: str = typer.Option(..., "--name", help="Label of the key (who or what uses it)."),
     scopes: str = typer.Option(..., "--scopes", help="Comma-separated: generate, assemble, read, admin."),
     rate_limit: Optional[int] = typer.Option(None, "--rate-limit", help="Requests per minute (default: the setting)."),
-    max_queued: Optional[int] = typer.Option(None, "--max-queued", help="Grains queued at once (default: the setting)."),
+    max_queued: Optional[int] = typer.Option(None, "--max-queued", help="Work units queued at once: 1 a grain, up to 60 a grain in a box (default: the setting)."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Create an API key and print it once (only its salted hash is stored)."""
