@@ -60,7 +60,9 @@ def get_job(job_id: JobId, request: Request, session: SessionDep, settings: Sett
 def cancel_job(job_id: JobId, request: Request, session: SessionDep, settings: SettingsDep, key: ViewerKey,
                dispatcher: DispatcherDep):
     """Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
-    a running batch finishes and its grains stay, and the job's grains no longer count as queued."""
+    a running batch stops at its next sampling round and stores nothing, so the job's grains and counts
+    stay as this answer gives them; the running batch counts against the key's queued work until it
+    has stopped."""
     if _visible_job(session, job_id, key, settings) is None:
         return _no_job()
     try:

@@ -110,7 +110,9 @@ def sync_detailed(
     """ Cancel Job
 
      Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
-    a running batch finishes and its grains stay, and the job's grains no longer count as queued.
+    a running batch stops at its next sampling round and stores nothing, so the job's grains and counts
+    stay as this answer gives them; the running batch counts against the key's queued work until it
+    has stopped.
 
     Args:
         job_id (str): The job's id (a UUID).
@@ -144,7 +146,9 @@ def sync(
     """ Cancel Job
 
      Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
-    a running batch finishes and its grains stay, and the job's grains no longer count as queued.
+    a running batch stops at its next sampling round and stores nothing, so the job's grains and counts
+    stay as this answer gives them; the running batch counts against the key's queued work until it
+    has stopped.
 
     Args:
         job_id (str): The job's id (a UUID).
@@ -173,7 +177,9 @@ async def asyncio_detailed(
     """ Cancel Job
 
      Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
-    a running batch finishes and its grains stay, and the job's grains no longer count as queued.
+    a running batch stops at its next sampling round and stores nothing, so the job's grains and counts
+    stay as this answer gives them; the running batch counts against the key's queued work until it
+    has stopped.
 
     Args:
         job_id (str): The job's id (a UUID).
@@ -207,7 +213,9 @@ async def asyncio(
     """ Cancel Job
 
      Cancel a queued or running job (its owner's key or an admin key): unstarted batches are dropped,
-    a running batch finishes and its grains stay, and the job's grains no longer count as queued.
+    a running batch stops at its next sampling round and stores nothing, so the job's grains and counts
+    stay as this answer gives them; the running batch counts against the key's queued work until it
+    has stopped.
 
     Args:
         job_id (str): The job's id (a UUID).
