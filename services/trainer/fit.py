@@ -151,7 +151,7 @@ def fit(src: Path, model_dir: Path, unit: str = "mm", voxel_size: float | None =
     if restart and model_dir.exists():
         shutil.rmtree(model_dir)
     model_dir.mkdir(parents=True, exist_ok=True)
-    settings = {"source": str(Path(src).resolve()), "unit": unit, "voxel_size": voxel_size, "preset": preset,
+    settings = {"source": str(src), "unit": unit, "voxel_size": voxel_size, "preset": preset,
                 "seeds": list(seeds), "report_n": report_n}
     state = _load_state(model_dir, settings)
     state["command"] = command

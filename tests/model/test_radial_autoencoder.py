@@ -70,13 +70,13 @@ def test_radial_model_samples_alike_on_both_backends(radial_model):
     model_dir, _ = radial_model
     card = read_card(model_dir)
     assert card["latent_std"] == "latent_std.npy" and np.load(model_dir / "latent_std.npy").shape == (784,)
-    # the fine band's direction (channel 37 of rank 37, band_start 36) is drawn, not diffused:
-    # the MLP reads the 37 channels before it
-    assert card["diffusion"]["band_direction"] == "drawn" and card["denoiser"]["channels"] == 37
+    # the fine band's direction (channel 37 of rank 37, band_start 36) is a training grain's, not
+    # diffused: the MLP reads the 37 channels before it
+    assert card["diffusion"]["band_direction"] == "neighbour" and card["denoiser"]["channels"] == 37
     onnx_s, torch_s = load_sampler(model_dir, "onnx"), load_sampler(model_dir, "torch")
     assert onnx_s.drawn == slice(37, 38)
     z_gen = onnx_s.sample_latents(64, np.random.default_rng(0), steps=3, sampler="ddim")
-    assert 0.7 < z_gen[:, 37].std() < 1.3  # standard normal draws
+    assert set(np.round(np.abs(z_gen[:, 37]), 5)) == {1.0}  # a one-channel band's training directions are +-1
     z = np.random.default_rng(1).standard_normal((3, 784)).astype(np.float32)
     assert np.abs(onnx_s.decode(z) - torch_s.decode(z)).max() < 1e-4
     a = onnx_s.sample(4, seed=3, steps=5, sampler="ddim")

@@ -1,7 +1,10 @@
 """Training presets: `paper` (the paper's settings, GPU), `cpu` (trains on two CPU cores), `tiny` (tests).
 
 `paper` and `tiny` train the paper's point-cloud autoencoder; `cpu` fits the radial autoencoder of
-grains in template order (sandgen.model.autoencoder) and scales its latents per channel. `cpu` and
+grains in template order (sandgen.model.autoencoder), scales its latents per channel, diffuses the
+coarse form and the fine band's amplitude, and takes the band's direction from a training grain near
+the sampled coarse form (`band_direction: neighbour`), so that whatever fine structure a sand has
+(facets, edges, pits, isotropic roughness) is a real grain's. `cpu` and
 `tiny` train a conditional denoiser (`condition`: the drop rates of classifier-free guidance and the
 guidance scale of targeted generation); `cpu`'s default sampler draws every descriptor from the
 training grains and gives it (sandgen.runtime.pipeline.UNCONDITIONAL_MODES).
@@ -26,7 +29,7 @@ PRESETS = {
         "autoencoder": {"kind": "radial", "band_start": 36},
         "denoiser": {"kind": "mlp", "hidden": 640, "blocks": 3, "time_dim": 128},
         "diffusion": {"steps": 5_000, "batch_size": 128, "lr": 1e-3, "lr_schedule": "cosine", "ema": 0.999, "timesteps": 1000,
-                      "latent_scale": "channel", "band_direction": "drawn", "min_snr_gamma": 5.0, "clip": "training_range",
+                      "latent_scale": "channel", "band_direction": "neighbour", "min_snr_gamma": 5.0, "clip": "training_range",
                       "condition": {"drop_each": 0.3, "drop_all": 0.15, "guidance": 2.0}},
         "sampling": {"default_sampler": "ddim", "default_steps": 250, "keep_d_range": True,
                      "unconditional": "drawn_descriptors"},
