@@ -293,3 +293,6 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     from services.cli.dem_bench import bench_clumps
 
     bench.command("clumps")(bench_clumps)
+    from services.cli.assembly_fidelity import bench_assembly_fidelity
+
+    bench.command("assembly-fidelity")(bench_assembly_fidelity)

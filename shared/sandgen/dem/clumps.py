@@ -7,7 +7,8 @@ placed one at a time: the distance transform of the voxels no sphere covers yet 
 deepest uncovered pocket is; among the voxels at least 80 % as deep as the deepest, the one farthest
 from the surface becomes the next centre, with that distance as its radius. Placement stops when the
 spheres cover the fraction `accuracy` of the grain's inside voxels (the one parameter: higher, more
-spheres and a closer fit), when the deepest pocket is thinner than half a voxel, or at `max_spheres`.
+spheres and a closer fit), when the deepest pocket is thinner than half a voxel, or at `max_spheres`; a clump has at least
+MIN_SPHERES spheres where the grain leaves room for them.
 
 The spheres lie inside the grain, so a clump's volume is at most the grain's (a DEM code gets the
 grain's own mass and inertia beside the spheres, see the writers). `clump_errors` measures a clump
@@ -28,6 +29,7 @@ DEFAULT_ACCURACY = 0.8
 ACCURACY_RANGE = (0.5, 0.99)  # inclusive
 DEFAULT_RESOLUTION = 40  # voxels across the largest bounding-box side
 MAX_SPHERES = 400
+MIN_SPHERES = 2  # LAMMPS's rigid bodies take no single particle
 _CANDIDATE_DEPTH = 0.5
 CANDIDATES = 40  # centres tried per sphere
 MAX_OFFSET = 2.0  # voxels
@@ -103,7 +105,7 @@ def place_spheres(grid: VoxelGrid, accuracy: float, max_spheres: int = MAX_SPHER
     centres, radii = [], []
     while len(radii) < max_spheres:
         remaining = inside & ~covered
-        if int(inside.sum() - remaining.sum()) >= target:
+        if int(inside.sum() - remaining.sum()) >= target and len(radii) >= MIN_SPHERES:
             break
         depth = distance_transform_edt(remaining)
         deepest = float(depth.max())

@@ -17,13 +17,15 @@ Run: lmp -in in.settle [-var relax N] [-var steps N]
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sandgen.dem.model import MM, DemAssembly
 
 UNIT = "SI (m, kg, s)"
-RELAX_STEPS = 500
-SETTLE_STEPS = 3000
+RELAX_STEPS = 1500
+SETTLE_STEPS = 2500
 
 
 def _f(x: float) -> str:
@@ -80,8 +82,9 @@ def _input_script(a: DemAssembly) -> str:
     p = a.contact()
     masses = np.array([g.mass_kg for g in a.grains])
     n50 = float(np.median([len(g.radii) for g in a.grains]))
-    # Relaxation drag: a median grain's velocity decays over 10 contact times.
-    drag = float(np.median(masses)) / (n50 * 10.0 * p["t_contact"])
+    # Relaxation drag: a median grain is critically damped on its contacts, so the pour's small
+    # overlaps come apart without throwing grains up.
+    drag = 2.0 * math.sqrt(p["kn"] * float(np.median(masses))) / n50
     gran = f"{_f(p['kn'])} {_f(p['kt'])} {_f(p['gamma_n'])} {_f(p['gamma_t'])} {_f(p['mu'])} 1"
     r = a.radius_mm * MM
     return f"""# sandgen assembly: {len(a.grains)} grains as rigid clumps of {a.n_spheres} spheres (accuracy {a.accuracy:g})
@@ -113,7 +116,7 @@ thermo_style    custom step atoms c_ke c_rke c_vmax
 thermo_modify   norm no lost error
 thermo          100
 timestep        {_f(p['dt'])}
-# relaxation of the pour's small overlaps under drag
+# relaxation of the pour's small overlaps, overdamped
 fix             drag all viscous {_f(drag)}
 run             ${{relax}}
 unfix           drag

@@ -154,7 +154,7 @@ def settle_bundle(bundle: Path, folder: Path, relax: int | None = None, steps: i
     folder.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(bundle) as z:
         names = z.namelist()
-        deck = [n for n in names if n.startswith("dem/lammps/")]
+        deck = [n for n in names if n.startswith("dem/lammps/") and not n.endswith("/")]
         if not deck:
             raise ValueError(f"{bundle} carries no LAMMPS deck (order it with exports lammps)")
         for n in deck:

@@ -23,6 +23,7 @@ from sandgen.dem.model import DENSITY, MM, DemAssembly
 SETTLE_STEPS = 20000
 YOUNG = 5.0e6  # Pa: soft, for a time step a settling run affords
 POISSON = 0.3
+INSERT_HEIGHTS = 4.0  # insertion region, container heights
 NTRY = 20000  # Monte Carlo tries LIGGGHTS spends on each template's own checks
 
 
@@ -50,11 +51,11 @@ def liggghts_files(a: DemAssembly) -> dict[str, str]:
         i = g.local_inertia_si()
         templates.append(f"fix tpl{k} all particletemplate/multisphere {seeds[k]} atom_type 1 "
                          f"density constant {DENSITY!r} nspheres {len(r)} ntry {NTRY} spheres file {name} "
-                         f"scale 1.0 type 1 mass {g.mass_kg!r} inertia_tensor {i[0, 0]!r} {i[0, 1]!r} "
+                         f"scale 1.0 type {k + 1} mass {g.mass_kg!r} inertia_tensor {i[0, 0]!r} {i[0, 1]!r} "
                          f"{i[0, 2]!r} {i[1, 1]!r} {i[1, 2]!r} {i[2, 2]!r} use_density")
         parts.append(f"tpl{k} {1.0 / len(a.grains)!r}")
     r = a.radius_mm * MM
-    top = a.wall_height_mm() * MM
+    top = max(a.wall_height_mm(), INSERT_HEIGHTS * a.height_mm) * MM  # loose insertion needs room
     files["insertion.in"] = "\n".join([
         f"# sandgen assembly: {len(a.grains)} multisphere templates (one per grain), units SI (m, kg, s)",
         *templates,
