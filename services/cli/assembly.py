@@ -289,6 +289,9 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
     """Add this area's commands to the main app and the bench group."""
     app.command("assemble")(assemble)
     app.command("assembly-plan")(assembly_plan)
+    from services.cli.dem_settle import settle
+
+    app.command("settle")(settle)
     bench.command("assembly")(bench_assembly)
     from services.cli.dem_bench import bench_clumps
 
