@@ -32,21 +32,47 @@ def _f(x: float) -> str:
     return f"{float(x):.9g}"
 
 
+MASS_CLASS = 4.0  # grains within this mass ratio share an atom type (and a relaxation drag)
+
+
+def mass_classes(a: DemAssembly) -> np.ndarray:
+    """Atom type (1, 2, ...) of each grain: its mass class, classes MASS_CLASS apart from the lightest."""
+    masses = np.array([g.mass_kg for g in a.grains])
+    return 1 + np.floor(np.log(masses / masses.min()) / math.log(MASS_CLASS) + 1e-9).astype(int)
+
+
+def relaxation_drag(a: DemAssembly) -> tuple[float, dict[int, float]]:
+    """fix viscous gamma (kg/s per sphere) and its scale per atom type: each mass class critically
+    damped on its contacts, 2 sqrt(kn m) over its spheres (median grain of the class). One drag for
+    all would be unstable for light grains (gamma n dt / m > 1) or far too weak for heavy ones."""
+    kn = a.contact()["kn"]
+    types = mass_classes(a)
+    gammas = {}
+    for t in np.unique(types):
+        sel = [g for g, k in zip(a.grains, types) if k == t]
+        m = float(np.median([g.mass_kg for g in sel]))
+        n = float(np.median([len(g.radii) for g in sel]))
+        gammas[int(t)] = 2.0 * math.sqrt(kn * m) / n
+    base = gammas[min(gammas)]
+    return base, {t: g / base for t, g in gammas.items()}
+
+
 def _data_file(a: DemAssembly) -> str:
     r = a.radius_mm * MM
     margin = 3.0 * a.d50_mm * MM
     top = a.wall_height_mm() * MM + margin
     lines = [f"sandgen assembly: {len(a.grains)} clumps, {a.n_spheres} spheres; units {UNIT}", "",
-             f"{a.n_spheres} atoms", "1 atom types", "",
+             f"{a.n_spheres} atoms", f"{int(mass_classes(a).max())} atom types", "",
              f"{_f(-r - margin)} {_f(r + margin)} xlo xhi", f"{_f(-r - margin)} {_f(r + margin)} ylo yhi",
              f"{_f(-margin)} {_f(top)} zlo zhi", "", "Atoms # hybrid sphere bond", ""]
     atom = 0
+    types = mass_classes(a)
     for mol, g in enumerate(a.grains, start=1):
         centres, radii = g.world_spheres_m()
         rho = g.sphere_density()
         for c, rad in zip(centres, radii):
             atom += 1
-            lines.append(f"{atom} 1 {_f(c[0])} {_f(c[1])} {_f(c[2])} {_f(2 * rad)} {_f(rho)} {mol}")
+            lines.append(f"{atom} {types[mol - 1]} {_f(c[0])} {_f(c[1])} {_f(c[2])} {_f(2 * rad)} {_f(rho)} {mol}")
     return "\n".join(lines) + "\n"
 
 
@@ -80,11 +106,10 @@ def _molecule_file(g, index: int) -> str:
 
 def _input_script(a: DemAssembly) -> str:
     p = a.contact()
-    masses = np.array([g.mass_kg for g in a.grains])
-    n50 = float(np.median([len(g.radii) for g in a.grains]))
-    # Relaxation drag: a median grain is critically damped on its contacts, so the pour's small
+    # Relaxation drag: every mass class critically damped on its contacts, so the pour's small
     # overlaps come apart without throwing grains up.
-    drag = 2.0 * math.sqrt(p["kn"] * float(np.median(masses))) / n50
+    drag, scales = relaxation_drag(a)
+    scale = "".join(f" scale {t} {_f(r)}" for t, r in sorted(scales.items()) if t != 1)
     gran = f"{_f(p['kn'])} {_f(p['kt'])} {_f(p['gamma_n'])} {_f(p['gamma_t'])} {_f(p['mu'])} 1"
     r = a.radius_mm * MM
     return f"""# sandgen assembly: {len(a.grains)} grains as rigid clumps of {a.n_spheres} spheres (accuracy {a.accuracy:g})
@@ -117,7 +142,7 @@ thermo_modify   norm no lost error
 thermo          100
 timestep        {_f(p['dt'])}
 # relaxation of the pour's small overlaps, overdamped
-fix             drag all viscous {_f(drag)}
+fix             drag all viscous {_f(drag)}{scale}
 run             ${{relax}}
 unfix           drag
 # settling under gravity
