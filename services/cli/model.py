@@ -202,7 +202,8 @@ def compare_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Compare generated grains with reference grains (the paper's tables, KS, MMD/COV/1-NNA-CD,
-    memorisation, Sand Atlas descriptors) and/or with real sand (--real: the descriptors and their KS)."""
+    memorisation, Sand Atlas descriptors, the classifier two-sample test) and/or with real sand
+    (--real: the descriptors and their KS)."""
     from sandgen.data.folder import manifest_descriptors, read_manifest
     from sandgen.data.sand_atlas import REFERENCES, load_reference
     from sandgen.geometry.stats import compare_descriptors
@@ -245,7 +246,8 @@ def compare_cmd(
             "generation": {k: meta.get(k) for k in ("count", "seed", "sampler", "steps", "backend", "model_version")},
             "reference": {"dir": str(reference), "count": res["reference"]["count"]},
             **{k: res[k] for k in ("generated", "reference", "size_rel_diff", "shape_abs_diff", "acceptance", "chance",
-                                   "ks", "point_cloud", "memorisation", *(["descriptors"] if "descriptors" in res else []))}})
+                                   "ks", "point_cloud", "memorisation",
+                                   *(k for k in ("descriptors", "c2st") if k in res))}})
     text = [_compare_text(res)] if reference is not None else []
     if real is not None:
         text.append(descriptor_table(res["real"], f"real sand: {res['real']['source']['title']}"))
@@ -276,6 +278,11 @@ def _compare_text(res: dict) -> str:
         lines.append(descriptor_table(res["descriptors"], "the reference grains"))
     pc = res["point_cloud"]
     lines.append(f"MMD-CD {pc['mmd_cd']:.3e} mm^2, COV-CD {100 * pc['cov_cd']:.1f} %, 1-NNA-CD {100 * pc['nna_cd']:.1f} %")
+    if "c2st" in res:
+        c = res["c2st"]
+        lines.append(f"two-sample test: a classifier tells them apart {100 * c['accuracy']:.1f} % of the time "
+                     f"(chance's 99.9 % bound {100 * c['bound']:.1f} %: {'pass' if c['passed'] else 'FAIL'}); "
+                     "largest feature gaps " + ", ".join(f"{n} {g:.2f} sd" for n, g in c["top_features"][:3]))
     mem = res["memorisation"]
     lines.append(f"memorisation: nearest-training-grain CD median {mem['generated_nn_cd_median']:.3e} vs "
                  f"{mem['baseline_nn_cd_median']:.3e} ({mem['baseline']}), ratio {mem['ratio']:.2f}")

@@ -21,6 +21,8 @@ def test_a_set_compared_with_itself(grain_folder, tmp_path):
     # identical sets, all points: every generated grain is a copy of a training grain
     assert doc["memorisation"]["ratio"] < 1e-6 and doc["memorisation"]["fraction_below_baseline_p5"] == 1.0
     assert doc["point_cloud"]["mmd_cd"] < 1e-9 and doc["point_cloud"]["cov_cd"] == 1.0
+    # a set against itself: every feature vector has its twin on the other side, so no fold can tell them apart
+    assert doc["c2st"]["passed"] and doc["c2st"]["accuracy"] <= 0.5 and doc["c2st"]["n"] == doc["c2st"]["m"] == 48
     for name in ("gradation.png", "ternary.png"):
         assert (tmp_path / "plots" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert doc["paper"] is None or doc["paper"]["database"]["grains"] == 1542
@@ -32,6 +34,7 @@ def test_generated_against_training_grains(tiny_model_dir, grain_folder, tmp_pat
     res = runner.invoke(app, ["compare", str(out), str(grain_folder), "--grains", "8", "--points", "32"])
     assert res.exit_code == 0, res.output
     assert "D10" in res.stdout and "MMD-CD" in res.stdout and "acceptance" in res.stdout
+    assert "two-sample test" not in res.stdout  # 8 grains are too few for its folds
 
 
 def test_compare_rejects_a_folder_that_is_not_one(grain_folder, tmp_path):

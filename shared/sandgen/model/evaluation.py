@@ -136,13 +136,15 @@ def paper_rows() -> dict | None:
 
 
 def compare_grains(gen_manifest: list[dict], gen_meshes: list, ref_manifest: list[dict], ref_meshes: list,
-                   n_grains: int = 256, n_points: int = 256, seed: int = 0, heldout_meshes: list | None = None) -> dict:
+                   n_grains: int = 256, n_points: int = 256, seed: int = 0, heldout_meshes: list | None = None,
+                   c2st_permutations: int = 5) -> dict:
     """Everything `sandgen compare` reports for two grain sets held in memory.
 
     Parameters
     ----------
     *_manifest : manifest rows (D, C, F, E); *_meshes : (vertices mm, faces) per grain;
-    n_grains, n_points : the point-cloud subsample; heldout_meshes : optional held-out grains.
+    n_grains, n_points : the point-cloud subsample; heldout_meshes : optional held-out grains;
+    c2st_permutations : label permutations of the classifier two-sample test's null.
     """
     if not gen_manifest or not ref_manifest:
         raise ValueError("both grain sets must hold grains")
@@ -164,6 +166,12 @@ def compare_grains(gen_manifest: list[dict], gen_meshes: list, ref_manifest: lis
         nn_held = _cd(held_c, ref_c).min(dim=1).values
     out["memorisation"] = memorisation(metrics.pop("_nn_gen_to_ref"), metrics.pop("_d_rr"), nn_held)
     out["point_cloud"] = {**metrics, "points_per_grain": n_points, "unit": "mm^2"}
+    if min(len(gen_meshes), len(ref_meshes)) >= 10:  # the two-sample test's folds need grains on both sides
+        from sandgen.model import two_sample
+
+        out["c2st"] = two_sample.classifier_two_sample(two_sample.feature_matrix(gen_meshes),
+                                                       two_sample.feature_matrix(ref_meshes),
+                                                       permutations=c2st_permutations, seed=seed)
     return out
 
 
