@@ -8,7 +8,7 @@ import zipfile
 
 import pytest
 
-POUR_CONTAINER = {"diameter_mm": 1.0, "height_mm": 0.6}
+POUR_CONTAINER = {"diameter_mm": 0.9, "height_mm": 0.45}
 
 
 @pytest.fixture
@@ -66,7 +66,7 @@ def test_exports_ride_in_the_bundle_and_clumps_are_stored(client, settings):
     from sandgen.catalog.models import GrainClump
     from services.worker.assembly_job import run_assembly
 
-    add_grains(settings, 70)
+    add_grains(settings, 50)
     body = {"container": POUR_CONTAINER, "seed": 2, "exports": ["spheres", "lammps"], "clump_accuracy": 0.5}
     aid = client.post("/assemblies", json=body).json()["id"]
     assert run_assembly(aid, settings) == "done"
