@@ -50,7 +50,7 @@ def liggghts_files(a: DemAssembly) -> dict[str, str]:
                        + "".join(f"{x!r} {y!r} {z!r} {rad!r}\n" for (x, y, z), rad in zip(c.tolist(), r.tolist())))
         i = g.local_inertia_si()
         templates.append(f"fix tpl{k} all particletemplate/multisphere {seeds[k]} atom_type 1 "
-                         f"density constant {DENSITY!r} nspheres {len(r)} ntry {NTRY} spheres file {name} "
+                         f"density constant {DENSITY!r} volume_limit 1e-24 nspheres {len(r)} ntry {NTRY} spheres file {name} "
                          f"scale 1.0 type {k + 1} mass {g.mass_kg!r} inertia_tensor {i[0, 0]!r} {i[0, 1]!r} "
                          f"{i[0, 2]!r} {i[1, 1]!r} {i[1, 2]!r} {i[2, 2]!r} use_density")
         parts.append(f"tpl{k} {1.0 / len(a.grains)!r}")
