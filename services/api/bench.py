@@ -189,7 +189,8 @@ def _plans(settings: Settings, box: dict) -> dict[str, list[str]]:
 
 
 def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
-    """COPY n_rows synthetic rows with the grains table's indexes and keys dropped, then rebuild them."""
+    """COPY n_rows synthetic rows with the grains table's indexes and keys dropped (and the foreign keys
+    that lean on them, such as grain_clumps'), then rebuild them."""
     import psycopg
     from tqdm import tqdm
 
@@ -200,6 +201,10 @@ def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
         indexes = grain_index_definitions(conn)
         keys = conn.execute("SELECT conname, pg_get_constraintdef(oid) FROM pg_constraint "
                             "WHERE conrelid = 'grains'::regclass AND contype IN ('p', 'u')").fetchall()
+        referencing = conn.execute("SELECT conrelid::regclass::text, conname, pg_get_constraintdef(oid) FROM pg_constraint "
+                                   "WHERE confrelid = 'grains'::regclass AND contype = 'f'").fetchall()
+        for table, name, _ in referencing:
+            conn.execute(f'ALTER TABLE {table} DROP CONSTRAINT "{name}"')
         for name, _ in indexes:
             conn.execute(f'DROP INDEX "{name}"')
         for name, _ in keys:
@@ -215,6 +220,8 @@ def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
             conn.execute(f'ALTER TABLE grains ADD CONSTRAINT "{name}" {definition}')
         for _, definition in indexes:
             conn.execute(definition)
+        for table, name, definition in referencing:
+            conn.execute(f'ALTER TABLE {table} ADD CONSTRAINT "{name}" {definition}')
         conn.commit()
         index_s = time.perf_counter() - t0 - copy_s
     return {"rows": loaded, "copy_s": copy_s, "rows_per_s": loaded / copy_s, "index_build_s": index_s}
