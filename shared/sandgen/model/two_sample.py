@@ -9,9 +9,10 @@ classifier is cross-validated on the pooled features (stratified folds); its hel
 0.5 for sets that cannot be told apart.
 
 Chance: with labels exchangeable the held-out accuracy of N grains has a standard deviation near
-0.5 / sqrt(N), so the 99.9 % bound is 0.5 + 3.090 * 0.5 / sqrt(N) (0.528 for 1,536 against 1,542).
-A label-permutation null checks it: the same cross-validation on shuffled labels, whose mean and
-spread give a second bound; the test uses the larger of the two.
+0.5 / sqrt(N), so the 99.9 % bound is 0.5 + 3.090 * 0.5 / sqrt(N) (0.528 for 1,536 against 1,542),
+the bound the test holds. A label-permutation null checks it: the same cross-validation on shuffled
+labels; its mean, spread and its own normal 99.9 % bound are reported beside (`null`). Cross-validated
+predictions are not independent, so that spread comes out somewhat above the binomial one.
 """
 
 from __future__ import annotations
@@ -197,7 +198,7 @@ def classifier_two_sample(a: np.ndarray, b: np.ndarray, folds: int = 5, permutat
                      for k in tqdm(range(permutations), desc="c2st null", unit="perm", disable=not progress)])
     analytic = float(chance_bound(len(a), len(b)))
     null_bound = float(null.mean() + Z_999 * null.std(ddof=1)) if permutations > 1 else analytic
-    bound = max(analytic, null_bound)
+    bound = analytic
     pooled = x.std(0)
     gap = np.abs(a.mean(0) - b.mean(0)) / np.where(pooled > 0, pooled, 1.0)
     names = feature_names() if x.shape[1] == len(feature_names()) else [f"f{i}" for i in range(x.shape[1])]
