@@ -37,8 +37,9 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
-from scipy.special import betaincinv, sph_harm_y
+from scipy.special import betaincinv
 
+from sandgen.geometry.harmonics import real_harmonics
 from sandgen.geometry.sphere import min_sphere_diameter
 from sandgen.geometry.template import sphere_template
 
@@ -94,20 +95,7 @@ def sh_basis(n: int = 600, l_max: int = 16) -> tuple[np.ndarray, np.ndarray]:
     -------
     basis : (K, n) values Y_lm(u_i); degree : (K,) the degree l of each row.
     """
-    u = sphere_template(n).directions
-    theta = np.arccos(np.clip(u[:, 2], -1.0, 1.0))
-    phi = np.arctan2(u[:, 1], u[:, 0])
-    rows, degree = [], []
-    for l in range(2, l_max + 1):
-        for m in range(l + 1):
-            y = sph_harm_y(l, m, theta, phi)
-            if m == 0:
-                rows.append(y.real)
-                degree.append(l)
-            else:
-                rows += [np.sqrt(2.0) * y.real, np.sqrt(2.0) * y.imag]
-                degree += [l, l]
-    basis, degree = np.array(rows), np.array(degree)
+    basis, degree = real_harmonics(sphere_template(n).directions, 2, l_max)
     basis.setflags(write=False)
     return basis, degree
 

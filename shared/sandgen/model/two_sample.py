@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from sandgen.geometry.harmonics import real_harmonics
+
 #: z of the one-sided 99.9 % bound.
 Z_999 = 3.090
 #: Degrees of the spherical-harmonic power spectrum (degree 0 is the size, which is left out).
@@ -26,26 +28,6 @@ SH_DEGREES = 12
 #: Degree below which the log-radius field is the coarse form; the residual above it is the fine structure.
 COARSE_DEGREE = 4
 QUANTILES = (0.05, 0.25, 0.5, 0.75, 0.95, 0.99)
-
-
-def _sh_basis(directions: np.ndarray, l_max: int) -> tuple[np.ndarray, np.ndarray]:
-    """Real orthonormal spherical harmonics (N, K) at unit directions (N, 3), degrees 0..l_max, and
-    the degree of each column (K,)."""
-    from scipy.special import sph_harm_y
-
-    theta = np.arccos(np.clip(directions[:, 2], -1.0, 1.0))
-    phi = np.arctan2(directions[:, 1], directions[:, 0])
-    cols, degree = [], []
-    for l in range(l_max + 1):
-        for m in range(l + 1):
-            y = sph_harm_y(l, m, theta, phi)
-            if m == 0:
-                cols.append(y.real)
-                degree.append(l)
-            else:
-                cols += [np.sqrt(2.0) * y.real, np.sqrt(2.0) * y.imag]
-                degree += [l, l]
-    return np.stack(cols, axis=1), np.array(degree)
 
 
 def _solid_angle_weights(u: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -131,7 +113,8 @@ def surface_features(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     u = rel / np.maximum(r, 1e-300)[:, None]
     log_r = np.log(np.maximum(r, 1e-300))
     log_r -= log_r.mean()
-    basis, degree = _sh_basis(u, SH_DEGREES)
+    basis, degree = real_harmonics(u, 0, SH_DEGREES)
+    basis = basis.T
     coef = basis.T @ (_solid_angle_weights(u, f) * log_r)  # quadrature over the sphere of directions
     power = np.array([np.sum(coef[degree == l] ** 2) for l in range(1, SH_DEGREES + 1)])
     coarse = basis[:, degree <= COARSE_DEGREE] @ coef[degree <= COARSE_DEGREE]
