@@ -17,7 +17,7 @@ from services.cli.main import app
 
 ROOT = Path(__file__).resolve().parents[2]
 ONNX_FILES = ("model.json", "latent_mean.npy", "latent_std.npy", "latent_clip.npy", "condition_reference.npy",
-              "denoiser.onnx", "decoder.onnx")
+              "band_library.npy", "denoiser.onnx", "decoder.onnx")
 
 
 @pytest.fixture()
@@ -43,7 +43,7 @@ def test_the_onnx_files_alone_make_a_working_model(model_copy):
     assert load_sampler(model_copy, "onnx").sample(2, seed=0, steps=2).shape == (2, 600, 3)
 
 
-@pytest.mark.parametrize("remove", ["decoder.onnx", "latent_mean.npy", "condition_reference.npy"])
+@pytest.mark.parametrize("remove", ["decoder.onnx", "latent_mean.npy", "condition_reference.npy", "band_library.npy"])
 def test_a_missing_file_is_named_with_the_model_path(model_copy, remove):
     (model_copy / remove).unlink()
     with pytest.raises(FileNotFoundError, match=f"model {model_copy} lacks {remove}"):

@@ -58,6 +58,8 @@ def read_model_card(model_dir: Path, backend: str) -> dict:
         files.append(card["latent_clip"])
     if card.get("condition"):
         files.append(card["condition"]["reference"])
+    if card.get("band_library"):
+        files.append(card["band_library"])
     if backend == "torch" and autoencoder_kind(card) == "point":
         files.append("node2vec.npy")
     absent = [f for f in files if not (model_dir / f).is_file()]
