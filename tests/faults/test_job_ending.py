@@ -41,6 +41,19 @@ def _running(cluster, job_id) -> list:
     return cluster.sql("SELECT batch_index FROM job_batches WHERE job_id = :id AND status = 'running'", id=job_id)
 
 
+def _running_and_queued(cluster, job_id) -> tuple[int, int]:
+    """The job's running batches and its key's queued work, read from one snapshot of the database (the
+    worker may stop between two separate reads)."""
+    from sqlalchemy import text
+
+    key = _key_id(cluster)
+    with session_scope(Settings(database_url=cluster.direct_url)) as s:
+        s.connection(execution_options={"isolation_level": "REPEATABLE READ"})
+        running = s.execute(text("SELECT count(*) FROM job_batches WHERE job_id = :id AND status = 'running'"),
+                            {"id": job_id}).scalar_one()
+        return int(running), queued_work(s, key)
+
+
 def test_cancel_stops_the_running_batch_and_frees_the_quota_when_it_stops(cluster, tiny_boxes):
     api = cluster.api()
     worker = cluster.worker("cancel")
@@ -52,7 +65,7 @@ def test_cancel_stops_the_running_batch_and_frees_the_quota_when_it_stops(cluste
         ack = httpx.post(f"{api.url}/jobs/{job['id']}:cancel", headers=cluster.headers(), timeout=30)
         assert ack.status_code == 200, ack.text
         acked_at = cluster.sql("SELECT now()")[0][0]
-        running_at_ack, queued_at_ack = len(_running(cluster, job["id"])), _queued(cluster)
+        running_at_ack, queued_at_ack = _running_and_queued(cluster, job["id"])
         wait_for(lambda: not _running(cluster, job["id"]), 30, "the running batch to stop", poll_s=0.1)
         stopped_s = time.monotonic() - t0
         later = httpx.get(f"{api.url}/jobs/{job['id']}", headers=cluster.headers(), timeout=30).json()
