@@ -40,16 +40,15 @@ from sandgen.data.families.common import (
     ball_hits,
     ellipsoid_radius,
     ellipsoid_support,
-    equivalent_diameter,
     grain_directions,
     polytope_hits,
     random_rotations,
+    sized_grains,
     stratified_sizes,
     unit_vectors,
 )
-from sandgen.geometry.template import fibonacci_directions, sphere_template
+from sandgen.geometry.template import fibonacci_directions
 
-CHUNK = 64  # grains computed at once (memory bound; the draws, made up front, fix the result)
 KNOB_PLANES = 8
 
 
@@ -215,19 +214,5 @@ def generate(n: int, seed: int, params: AngularParams = AngularParams(), progres
     vertices : (n, n_vertices, 3) float64 in µm (star centre at the origin); faces : (2 n_vertices - 4, 3)
     int64, the closed outward triangulation shared by all grains.
     """
-    from tqdm import tqdm
-
-    if n < 1:
-        raise ValueError("n must be at least 1")
-    template = sphere_template(params.n_vertices)
-    u, faces = template.directions, np.asarray(template.faces)
-    d = _draws(np.random.default_rng(seed), n, params)
-    out = np.empty((n, params.n_vertices, 3))
-    for lo in tqdm(range(0, n, CHUNK), desc="angular", unit="chunk", disable=not progress):
-        sl = slice(lo, min(lo + CHUNK, n))
-        w, r = _radii(u, d, sl, params)
-        body = r[..., None] * w
-        world = np.einsum("gij,gvj->gvi", d["rot"][sl], body)
-        scale = d["size"][sl] / equivalent_diameter(world, faces)
-        out[sl] = world * scale[:, None, None]
-    return out, faces
+    return sized_grains(n, seed, params.n_vertices, lambda rng, k: _draws(rng, k, params),
+                        lambda u, d, sl: _radii(u, d, sl, params), "angular", progress)

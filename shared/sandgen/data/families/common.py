@@ -130,6 +130,42 @@ def stratified_sizes(rng: np.random.Generator, n: int, probs=HAMBURG_ED_PROBS, v
     return size_quantile(probs, values)(p)
 
 
+#: Grains computed at once (memory bound; the draws, made up front, fix the result).
+CHUNK = 64
+
+
+def sized_grains(n: int, seed: int, n_vertices: int, draw, shape, desc: str, progress: bool = False):
+    """n grains of a family, built chunk by chunk: each grain's form turned by its drawn rotation and
+    scaled to its drawn equivalent diameter.
+
+    Parameters
+    ----------
+    draw(rng, n) -> dict : every random draw of the n grains up front, with "rot" (n, 3, 3) and "size"
+    (n,) in µm; shape(u, d, sl) -> (w, r) : the grains `sl` of the draws as unit directions (g, v, 3)
+    and radii (g, v) over the template directions u; desc : the progress bar's label.
+
+    Returns
+    -------
+    vertices : (n, n_vertices, 3) float64 in µm; faces : (2 n_vertices - 4, 3) int64, shared by all.
+    """
+    from tqdm import tqdm
+
+    from sandgen.geometry.template import sphere_template
+
+    if n < 1:
+        raise ValueError("n must be at least 1")
+    template = sphere_template(n_vertices)
+    u, faces = template.directions, np.asarray(template.faces)
+    d = draw(np.random.default_rng(seed), n)
+    out = np.empty((n, n_vertices, 3))
+    for lo in tqdm(range(0, n, CHUNK), desc=desc, unit="chunk", disable=not progress):
+        sl = slice(lo, min(lo + CHUNK, n))
+        w, r = shape(u, d, sl)
+        world = np.einsum("gij,gvj->gvi", d["rot"][sl], r[..., None] * w)
+        out[sl] = world * (d["size"][sl] / equivalent_diameter(world, faces))[:, None, None]
+    return out, faces
+
+
 def equivalent_diameter(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """Equivalent-sphere diameters (6 V / pi)^(1/3) of closed meshes sharing ``faces``: (G, V, 3) -> (G,)."""
     return np.cbrt(6.0 * volume(vertices, faces) / np.pi)

@@ -30,17 +30,12 @@ from scipy.special import betaincinv
 from sandgen.data.families.common import (
     HAMBURG_ED_PROBS,
     HAMBURG_ED_UM,
-    equivalent_diameter,
     grain_directions,
     random_rotations,
+    sized_grains,
     stratified_sizes,
     unit_vectors,
 )
-from sandgen.geometry.template import sphere_template
-
-CHUNK = 64  # grains computed at once (memory bound; the draws, made up front, fix the result)
-
-
 @dataclass(frozen=True)
 class FlakyParams:
     """Parameters of the flaky family (dimensionless; lengths relative to the major semi-axis 1)."""
@@ -111,26 +106,19 @@ def generate(n: int, seed: int, params: FlakyParams = FlakyParams(), progress: b
     vertices : (n, n_vertices, 3) float64 in µm (star centre at the origin); faces : (2 n_vertices - 4, 3)
     int64, the closed outward triangulation shared by all grains.
     """
-    from tqdm import tqdm
+    return sized_grains(n, seed, params.n_vertices, lambda rng, k: _draws(rng, k, params),
+                        lambda u, d, sl: _form(u, d, sl, params), "flaky", progress)
 
-    if n < 1:
-        raise ValueError("n must be at least 1")
-    p = params
-    template = sphere_template(p.n_vertices)
-    u, faces = template.directions, np.asarray(template.faces)
-    d = _draws(np.random.default_rng(seed), n, p)
-    out = np.empty((n, p.n_vertices, 3))
-    for lo in tqdm(range(0, n, CHUNK), desc="flaky", unit="chunk", disable=not progress):
-        sl = slice(lo, min(lo + CHUNK, n))
-        b = _beta(d["u_elong"][sl], p.elong_mean, p.elong_conc)
-        c = b * _beta(d["u_flat"][sl], p.flat_mean, p.flat_conc)
-        axes = np.column_stack([np.ones_like(b), b, c])
-        w = grain_directions(u, axes)
-        r = superellipsoid_radius(w, axes, d["exponents"][sl, 0], d["exponents"][sl, 1])
-        # bumps on the parameter sphere: exp(-(angle / width)^2 / 2), with 1 - cos(angle) ~ angle^2 / 2
-        cos = np.einsum("vi,gki->gvk", u, d["bump_centres"][sl])
-        kernel = np.exp(-(1.0 - cos) / d["bump_width"][sl, None, :] ** 2)
-        r = r * np.exp(np.einsum("gvk,gk->gv", kernel, d["bump_height"][sl]))
-        world = np.einsum("gij,gvj->gvi", d["rot"][sl], r[..., None] * w)
-        out[sl] = world * (d["size"][sl] / equivalent_diameter(world, faces))[:, None, None]
-    return out, faces
+
+def _form(u: np.ndarray, d: dict, sl: slice, p: FlakyParams) -> tuple[np.ndarray, np.ndarray]:
+    """Directions (g, v, 3) and radii (g, v) of the grains `sl`: the superellipsoid of their axes and
+    exponents, with their bumps."""
+    b = _beta(d["u_elong"][sl], p.elong_mean, p.elong_conc)
+    c = b * _beta(d["u_flat"][sl], p.flat_mean, p.flat_conc)
+    axes = np.column_stack([np.ones_like(b), b, c])
+    w = grain_directions(u, axes)
+    r = superellipsoid_radius(w, axes, d["exponents"][sl, 0], d["exponents"][sl, 1])
+    # bumps on the parameter sphere: exp(-(angle / width)^2 / 2), with 1 - cos(angle) ~ angle^2 / 2
+    cos = np.einsum("vi,gki->gvk", u, d["bump_centres"][sl])
+    kernel = np.exp(-(1.0 - cos) / d["bump_width"][sl, None, :] ** 2)
+    return w, r * np.exp(np.einsum("gvk,gk->gv", kernel, d["bump_height"][sl]))
