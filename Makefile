@@ -1,4 +1,4 @@
-# One environment (.venv, Python 3.11, numpy < 2 for bpy and pecanpy) holds everything: every extra and the tests.
+# One environment (.venv, Python 3.11, numpy < 2 for bpy) holds everything: every extra and the tests.
 PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin

@@ -9,7 +9,7 @@ from importlib.util import find_spec
 
 #: extra -> (the modules it installs that sandgen imports, what it enables)
 EXTRAS = {
-    "torch": (("torch", "onnx", "pecanpy", "matplotlib"),
+    "torch": (("torch", "onnx", "gensim", "matplotlib"),
               "the torch reference backend, training, ONNX export, compare, bench sampling"),
     "service": (("psycopg", "celery", "redis"), "service mode: PostgreSQL catalog, Celery workers, Redis"),
     "deposition": (("bpy", "networkx", "shapely", "mapbox_earcut", "rtree", "matplotlib"),

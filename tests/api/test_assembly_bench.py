@@ -23,7 +23,7 @@ def test_both_assemblies_finish_and_the_report_compares_their_wall_times(uncondi
     assert report["request"]["container"] == CONTAINER and report["order"] == ["unconditional", "conditional"]
     runs = report["runs"]
     for kind, run in runs.items():
-        assert run["kind"] == kind and run["status"] == "done" and run["error"] is None, run
+        assert run["kind"] == kind and run["status"] == "done" and run["error"] is None, (run["status"], run["error"])
         assert run["jobs"] and all(j["status"] == "done" for j in run["jobs"])
         grains = run["grains"]
         assert 0 < grains["in_box"] <= grains["stored"] <= grains["requested"]

@@ -1,4 +1,4 @@
-"""node2vec features of a mesh graph (PecanPy), computed once per connectivity and cached.
+"""node2vec features of a mesh graph (uniform walks, gensim skip-gram), computed once per connectivity and cached.
 
 All grains share one template connectivity (vertex i along template direction i), so the features
 depend on the template's faces alone: compute them once, save them with the model (node2vec.npy)
@@ -7,6 +7,7 @@ and always encode with the saved array (a recomputation gives other axes).
 
 from __future__ import annotations
 
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -58,22 +59,45 @@ def node2vec_features(
     -------
     (n_vertices, dims) float32 array, row i the features of vertex i.
     """
-    from pecanpy import pecanpy
+    from gensim.models import Word2Vec
 
     edges = mesh_edges(faces)
     if edges.size == 0 or edges.max() >= n_vertices:
         raise ValueError("faces index vertices outside 0..n_vertices-1")
-    adj = np.zeros((n_vertices, n_vertices), dtype=np.float32)
-    adj[edges[:, 0], edges[:, 1]] = 1.0
-    adj[edges[:, 1], edges[:, 0]] = 1.0
-    if (adj.sum(axis=1) == 0).any():
+    walks = uniform_walks(edges, n_vertices, num_walks, walk_length, np.random.default_rng(seed))
+    sentences = [[str(v) for v in walk] for walk in walks]
+    # One worker and a fixed hash: the same features in every process (Python's str hash is salted).
+    model = Word2Vec(sentences, vector_size=dims, window=window, sg=1, min_count=0, workers=workers, epochs=1,
+                     seed=seed, hashfxn=_stable_hash)
+    return np.asarray(model.wv[[str(i) for i in range(n_vertices)]], dtype=np.float32)
+
+
+def _stable_hash(text: str) -> int:
+    return zlib.crc32(text.encode())
+
+
+def uniform_walks(edges: np.ndarray, n_vertices: int, num_walks: int, walk_length: int,
+                  rng: np.random.Generator) -> np.ndarray:
+    """node2vec walks with p = q = 1 (each step to a uniformly drawn neighbour).
+
+    Returns
+    -------
+    (num_walks * n_vertices, walk_length) int array: num_walks rounds, each starting once from every
+    vertex in a shuffled order.
+    """
+    both = np.concatenate([edges, edges[:, ::-1]])
+    both = both[np.lexsort((both[:, 1], both[:, 0]))]
+    degree = np.bincount(both[:, 0], minlength=n_vertices)
+    if (degree == 0).any():
         raise ValueError("some vertices belong to no face")
-    graph = pecanpy.PreComp.from_mat(
-        adj, [str(i) for i in range(n_vertices)], p=1, q=1, workers=workers, verbose=False, random_state=seed
-    )
-    emb = graph.embed(dim=dims, num_walks=num_walks, walk_length=walk_length, window_size=window)
-    order = np.argsort(np.array([int(name) for name in graph.nodes]))
-    return np.asarray(emb, dtype=np.float32)[order]
+    start = np.concatenate([[0], np.cumsum(degree)[:-1]])
+    walks = np.empty((num_walks * n_vertices, walk_length), dtype=np.int64)
+    walks[:, 0] = np.concatenate([rng.permutation(n_vertices) for _ in range(num_walks)])
+    for step in range(1, walk_length):
+        here = walks[:, step - 1]
+        pick = (rng.random(len(here)) * degree[here]).astype(np.int64)
+        walks[:, step] = both[start[here] + pick, 1]
+    return walks
 
 
 def load_or_compute(path: Path, faces: np.ndarray, n_vertices: int, seed: int = 0) -> np.ndarray:
