@@ -16,7 +16,7 @@ import numpy as np
 
 from sandgen.model.condition import (DESCRIPTOR_GROUPS, DESCRIPTORS, descriptor_values, feature_mask, features,
                                      turned_tensors)
-from sandgen.runtime.fidelity_bench import _measure
+from services.bench.fidelity import _measure
 from sandgen.runtime.sampler import load_sampler
 
 GIVEN = {"all": (True, True, True), "size": (True, False, False), "shape": (False, True, False),

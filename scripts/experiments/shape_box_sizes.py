@@ -16,7 +16,7 @@ from scipy.stats import ks_2samp
 
 from sandgen.model import condition
 from sandgen.model.card import read_card
-from sandgen.runtime.conditional_bench import paper_boxes
+from services.bench.conditional import paper_boxes
 
 
 def _effective_grains(space, cfe: np.ndarray) -> float:

@@ -10,7 +10,7 @@ import argparse
 import json
 import time
 
-from sandgen.runtime.conditional_bench import paper_boxes
+from services.bench.conditional import paper_boxes
 from sandgen.runtime.sampler import load_sampler
 from sandgen.runtime.targeted import make_targeted_grains
 

@@ -1,4 +1,4 @@
-"""`sandgen` commands of the assembly area: assemble, bench assembly."""
+"""`sandgen` commands of the assembly area: assemble, assembly-plan, settle, bench assembly, clumps and assembly-fidelity."""
 
 from __future__ import annotations
 
@@ -8,12 +8,6 @@ from pathlib import Path
 import typer
 
 from services.cli.util import emit, fail, need, progress_enabled
-
-RANGE_A = (0.1225, 0.14)
-# Solid fraction the bench sizes its containers by: measured in 1.4 mm cylinders filled to 0.6-0.7 mm
-# (porosity about 0.5 with the wall and floor layers), so that the pours hold about the asked counts.
-BENCH_SOLID_FRACTION = 0.5
-
 
 def _range(value: tuple[float, float] | None) -> tuple[float, float] | None:
     return None if value is None or value == (None, None) else (float(value[0]), float(value[1]))
@@ -165,84 +159,70 @@ def bench_assembly(
     gives the height, the selection's expected count and the grains poured.
     """
     need("deposition", "bench assembly")
-    import math
-    import os
-    import resource
-    import tempfile
+    from services.bench.assembly import bench_assembly as run
 
-    import numpy as np
-
-    from sandgen.assembly.deposition import Container, DepositionError
-    from sandgen.assembly.pipeline import build_assembly
-    from sandgen.assembly.selection import (
-        SOLID_FRACTION_ESTIMATE,
-        Filters,
-        reference_pool,
-    )
-    from sandgen.data.folder import read_manifest
-
-    tmp = None
-    report: dict = {"cpu_count": os.cpu_count()}
-    if reference is None:
-        from sandgen.data.folder import write_grain_folder
-        from sandgen.data.synth import params_meta, synth_grains
-        from sandgen.geometry.metrics import batch_metrics
-
-        tmp = tempfile.TemporaryDirectory(prefix="sandgen-bench-")
-        reference = Path(tmp.name) / "reference"
-        t = time.time()
-        verts, faces = synth_grains(synth_n, seed)
-        meshes = [(v, faces) for v in verts]
-        write_grain_folder(reference, [f"grain_{i:05d}" for i in range(synth_n)], meshes,
-                           {"kind": "synthetic", "seed": seed, **params_meta()}, metrics=batch_metrics(meshes))
-        report["synth_seconds"] = round(time.time() - t, 2)
-    _, rows = read_manifest(reference)
-    D, C, F, E, vol = (np.array([float(r[k]) for r in rows]) for k in ("D", "C", "F", "E", "volume"))
-    cases = [("small", small, Filters())]
-    if not skip_large:
-        cases.append(("range_A", large, Filters(d_min=RANGE_A[0], d_max=RANGE_A[1])))
-    for name, count, flt in cases:
-        mask = flt.mask(D, C, F, E)
-        if not mask.any():
-            fail(f"no grain of {reference} matches {name}")
-        radius = 0.7
-        height = count * float(vol[mask].mean()) / (BENCH_SOLID_FRACTION * math.pi * radius ** 2)
-        container = Container(diameter_mm=2 * radius, height_mm=round(height, 4))
-        try:
-            pool, expected, _ = reference_pool(reference, flt, container.volume_mm3, seed)
-        except ValueError as exc:
-            fail(f"{name}: {exc}")
-        bar, update = _wave_bar(container.height_mm, name)
-        t = time.time()
-        cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        with tempfile.TemporaryDirectory(prefix="sandgen-bench-out-") as out:
-            try:
-                m = build_assembly(pool, container, seed, "stl", Path(out) / "bundle.zip", progress=update)
-            except DepositionError as exc:
-                bar.close()
-                report[name] = {"error": str(exc), "seconds": round(time.time() - t, 2)}
-                continue
-        bar.close()
-        wall = time.time() - t
-        cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-        report[name] = {
-            "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
-            "expected_grains": expected, "grains_poured": m["grains_poured"], "grains": m["grains"],
-            "waves": len(m["pour"]["waves"]), "frames": m["pour"]["frames"],
-            "pour_seconds": m["pour"]["seconds"], "wall_seconds": round(wall, 2),
-            # CPU time of the Blender child: on a shared machine the wall time also counts waiting.
-            "blender_cpu_seconds": round(cpu1.ru_utime + cpu1.ru_stime - cpu0.ru_utime - cpu0.ru_stime, 2),
-            "grains_per_second": round(m["grains_poured"] / wall, 3),
-            "porosity": m["porosity"], "CN": m["CN"],
-        }
-    if tmp is not None:
-        tmp.cleanup()
+    try:
+        report = run(reference, synth_n, small, large, skip_large, seed, bar_for=_wave_bar)
+    except ValueError as exc:
+        fail(str(exc))
     lines = [f"{k}: {v['grains_poured']} grains in {v['wall_seconds']} s ({v['grains_per_second']} grains/s)"
              if "wall_seconds" in v else f"{k}: {v}" for k, v in report.items() if isinstance(v, dict)]
     emit(report, as_json, "\n".join(lines))
     failed = [k for k, v in report.items() if isinstance(v, dict) and "error" in v]
     if failed:
         fail(f"pour failed: {', '.join(failed)}", code=1)
+
+
+def bench_clumps(
+    grains: Path | None = typer.Option(None, "--grains", help="Grain folder (default: synthesise --n stand-in grains)."),
+    n: int = typer.Option(500, "--n", help="Grains to synthesise (sandgen synth --seed 0) without --grains."),
+    accuracy: float | None = typer.Option(None, "--accuracy", help="Clump accuracy (default: the default setting)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Clump every grain at one accuracy: median and 95th percentile of the volume error, the inertia
+    error (largest over the principal moments) and the surface distances; spheres per grain."""
+    from services.bench.clumps import bench_clumps as run
+
+    try:
+        report = run(grains, n, accuracy, progress=progress_enabled())
+    except ValueError as exc:
+        fail(str(exc))
+    v, i, s = report["volume_error_abs"], report["inertia_error"], report["spheres_per_grain"]
+    emit(report, as_json, f"{report['grains'] - report['failed']} grains at accuracy {report['accuracy']:g}: "
+                          f"volume error median {v['median']:.2%} (p95 {v['p95']:.2%}), inertia error median "
+                          f"{i['median']:.2%} (p95 {i['p95']:.2%}), spheres per grain median {s['median']:.0f} "
+                          f"(p95 {s['p95']:.0f})")
+
+
+def bench_assembly_fidelity(
+    training: Path = typer.Option(..., "--training", help="Grain folder of training grains (sandgen synth ...)."),
+    generated: Path = typer.Option(..., "--generated", help="Grain folder of generated grains (sandgen generate ...)."),
+    pours: int = typer.Option(3, "--pours", help="Pours of each kind (at least 3), seeds --seed, --seed + 1, ..."),
+    seed: int = typer.Option(0, "--seed", help="First seed."),
+    diameter: float = typer.Option(1.4, "--diameter", help="Container diameter, mm (the paper's)."),
+    height: float = typer.Option(2.5, "--height", help="Container height, mm (the paper's)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Pour the paper's range C (D 0.35-0.3535 mm) into its container several times with training
+    grains and with generated grains (different seeds); the generated pours' mean porosity and mean
+    coordination number must lie within the spread (min to max) of the training pours. Exits 1
+    when they do not, or when a pour fails."""
+    need("deposition", "bench assembly-fidelity")
+    from services.bench.assembly_fidelity import bench_assembly_fidelity as run
+
+    try:
+        report = run(training, generated, pours, seed, diameter, height, progress=progress_enabled())
+    except ValueError as exc:
+        fail(str(exc))
+    if "failed" in report:
+        emit(report, as_json, "\n".join(report["failed"]))
+        fail(f"{len(report['failed'])} pours failed", code=1)
+    lines = [f"{k}: training {v['training_band'][0]:.4g}..{v['training_band'][1]:.4g}, generated mean "
+             f"{v['generated_mean']:.4g} ({'within' if v['holds'] else 'outside'} the band)"
+             for k, v in report["verdict"].items()]
+    emit(report, as_json, "\n".join(lines))
+    if not report["holds"]:
+        raise typer.Exit(1)
 
 
 def assembly_plan(
@@ -293,9 +273,5 @@ def register(app: typer.Typer, bench: typer.Typer) -> None:
 
     app.command("settle")(settle)
     bench.command("assembly")(bench_assembly)
-    from services.cli.dem_bench import bench_clumps
-
     bench.command("clumps")(bench_clumps)
-    from services.cli.assembly_fidelity import bench_assembly_fidelity
-
     bench.command("assembly-fidelity")(bench_assembly_fidelity)

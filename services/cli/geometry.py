@@ -150,57 +150,14 @@ def bench_geometry(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Grains per second of synth, metrics and meshing over n synthetic grains, and meshing outcome rates."""
-    import os
-    import time
-    from collections import Counter
+    from sandgen.geometry.meshing import OUTCOMES
+    from services.bench.geometry import bench_geometry as run
 
-    import numpy as np
-    from tqdm import tqdm
-
-    from sandgen.data.synth import CALIBRATIONS, synth_grains
-    from sandgen.geometry.meshing import OUTCOMES, mesh_points
-    from sandgen.geometry.metrics import batch_metrics
-    from sandgen.geometry.sphere import min_sphere
-
-    def rate(seconds: float) -> dict:
-        return {"seconds": round(seconds, 3), "grains_per_s": round(n / seconds, 1)}
-
-    if calibration not in CALIBRATIONS:
-        fail(f"unknown calibration {calibration!r}: one of {', '.join(CALIBRATIONS)}")
-    load_before = os.getloadavg()[0]
-    t = time.perf_counter()
-    verts, faces = synth_grains(n, seed, CALIBRATIONS[calibration])
-    t_synth = time.perf_counter() - t
-
-    t = time.perf_counter()
-    batch_metrics([(v, faces) for v in verts])
-    t_metrics = time.perf_counter() - t
-
-    t = time.perf_counter()
-    for v in verts:
-        min_sphere(v)
-    t_sphere = time.perf_counter() - t
-
-    # Mesh the vertex clouds in a shuffled order per grain, as a generator's point output would come.
-    rng = np.random.default_rng(seed)
-    clouds = [v[rng.permutation(len(v))] for v in verts]
-    outcomes = Counter()
-    t = time.perf_counter()
-    for cloud in tqdm(clouds, desc="meshing", unit="grain", disable=not progress_enabled()):
-        outcomes[mesh_points(cloud).outcome] += 1
-    t_mesh = time.perf_counter() - t
-
-    result = {
-        "n": n,
-        "calibration": calibration,
-        "machine": {"cpus": os.cpu_count(), "load_avg_1min_before": round(load_before, 2),
-                    "load_avg_1min_after": round(os.getloadavg()[0], 2)},
-        "synth": rate(t_synth),
-        "metrics": rate(t_metrics),
-        "min_sphere": rate(t_sphere),
-        "meshing": {**rate(t_mesh), "outcomes": {k: outcomes[k] for k in OUTCOMES},
-                    "rates": {k: round(outcomes[k] / n, 4) for k in OUTCOMES}},
-    }
+    try:
+        result = run(n, seed, calibration, progress=progress_enabled())
+    except ValueError as exc:
+        fail(str(exc))
+    outcomes = result["meshing"]["outcomes"]
     text = (
         f"{n} grains: synth {result['synth']['grains_per_s']}/s, metrics {result['metrics']['grains_per_s']}/s, "
         f"min sphere {result['min_sphere']['grains_per_s']}/s, meshing {result['meshing']['grains_per_s']}/s\n"
@@ -217,14 +174,9 @@ def bench_resolution(
 ) -> None:
     """Resolution bias of the shape descriptors: the same synthetic grains at 600 vertices and on a
     finer template, beside the real sand's medians (The Sand Atlas, Ottawa, CC BY 4.0)."""
-    import numpy as np
+    from services.bench.resolution import bench_resolution as run
 
-    from sandgen.data.resolution import resolution_bias
-    from sandgen.data.sand_atlas import load_reference
-
-    res = resolution_bias(n, seed, fine, progress=progress_enabled())
-    info, atlas = load_reference("ottawa")
-    res["real"] = {"reference": info, "medians": {k: float(np.median(atlas[k])) for k in ("flatness", "elongation", "sphericity", "convexity")}}
+    res = run(n, seed, fine, progress=progress_enabled())
     lines = [f"{n} grains, seed {seed}: median at 600 and {fine} vertices, per-grain bias (fine - 600: median, 5-95 %)",
              f"{'':<12}{'600':>8}{fine:>8}{'bias':>9}{'5 %':>9}{'95 %':>9}{'Ottawa':>9}"]
     for k, d in res["descriptors"].items():

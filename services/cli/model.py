@@ -319,7 +319,7 @@ def bench_sampling_cmd(
     """Per-grain sampling cost: the paper's method (torch U-Net, ancestral 1,000 steps) against the
     default (onnxruntime, K steps), side by side in this run, and quality against K."""
     need("torch", "bench sampling")
-    from sandgen.runtime.bench import bench_sampling
+    from services.bench.sampling import bench_sampling
 
     try:
         k_list = [int(k) for k in ks.split(",") if k.strip()]
@@ -379,7 +379,7 @@ def bench_fidelity_cmd(
     need("torch", "bench fidelity")  # the autoencoder's encoder for the decoder block
     from sandgen.jsonio import to_json
     from sandgen.model.fidelity import markdown_table
-    from sandgen.runtime.fidelity_bench import bench_fidelity
+    from services.bench.fidelity import bench_fidelity
 
     try:
         seed_list = [int(s) for s in seeds.split(",") if s.strip()]
@@ -415,7 +415,7 @@ def bench_latents_cmd(
     """Where the spread is lost: generated latents' spread by channel group against the training
     latents', and training latents noised to t* and denoised back."""
     need("torch", "bench latents")  # the autoencoder's encoder
-    from sandgen.runtime.latent_diagnostics import bench_latents
+    from services.bench.latents import bench_latents
 
     try:
         steps = tuple(int(t) for t in renoise.split(",") if t.strip())
@@ -458,7 +458,7 @@ def bench_conditional_cmd(
     grain, KS against a large synthetic reference's in-box grains, and memorisation."""
     need("torch", "bench conditional")  # the Chamfer distances of the memorisation figure
     from sandgen.jsonio import to_json
-    from sandgen.runtime.conditional_bench import RANGES, bench_conditional, markdown_table
+    from services.bench.conditional import RANGES, bench_conditional, markdown_table
 
     if not ranges or set(ranges) - set(RANGES):
         fail(f"--ranges must be letters of {RANGES}, got {ranges!r}")

@@ -78,7 +78,8 @@ def bench_reliability(
 ) -> None:
     """Judge and sum the fault-injection, schemathesis, bad-input and test records of the last test run
     (exit 1 when anything failed)."""
-    from sandgen.testing.reliability import read_records, records_dir, summarise
+    from sandgen.testing.reliability import records_dir
+    from services.bench.reliability import read_records, summarise
 
     folder = records or records_dir()
     if not folder.is_dir():
@@ -106,7 +107,7 @@ def bench_auth_flood(
 ) -> None:
     """A valid key's latency and 429s while wrong keys flood the API (its prefix, unknown keys, no key,
     from many addresses and its own), and the in-process limiter's check cost at 100,000 windows."""
-    from services.api.auth_bench import run_auth_flood
+    from services.bench.auth_flood import run_auth_flood
 
     try:
         report = run_auth_flood(seconds, flood, victim_rate, tuple(m.strip() for m in modes.split(",") if m.strip()))
@@ -128,7 +129,7 @@ def bench_cost(
 ) -> None:
     """Worker CPU per grain sampled with no box and with the narrowest box the API accepts, and the
     CPU hours one key can cause in an hour with each (its hourly budget plus its queued-work cap)."""
-    from services.api.cost_bench import run_cost_bench
+    from services.bench.cost import run_cost_bench
 
     report = run_cost_bench(n_plain, n_narrow)
     h = report["per_key_hour"]

@@ -112,7 +112,7 @@ def bench_catalog(
     With --rows, the catalog is N bulk-loaded rows and the queries match 0.1 % to 10 % of them.
     """
     need("service", "bench catalog")
-    from services.api.bench import run_catalog_bench, run_rows_bench
+    from services.bench.catalog import run_catalog_bench, run_rows_bench
 
     try:
         if rows is not None:
@@ -145,7 +145,7 @@ def bench_pipeline(
     """Grains end to end in service mode (PostgreSQL, Redis, workers and API started here): grains per
     second from POST to done, seconds per stage summed over the workers, CPU use, grains counted."""
     need("service", "bench pipeline")
-    from services.api.pipeline_bench import run_pipeline_bench
+    from services.bench.pipeline import run_pipeline_bench
 
     try:
         r = run_pipeline_bench(n, workers, threads, seed, steps, sampler)
@@ -185,7 +185,7 @@ def bench_assembly_deficit(
     from pathlib import Path
 
     from sandgen.jsonio import to_json
-    from services.api.assembly_bench import BenchError, run_assembly_deficit_bench, summary_table
+    from services.bench.assembly_deficit import BenchError, run_assembly_deficit_bench, summary_table
 
     try:
         report = run_assembly_deficit_bench(

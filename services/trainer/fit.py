@@ -119,8 +119,10 @@ def export_step(model_dir: Path) -> dict:
 def report_step(model_dir: Path, training: Path, seeds: list[int], n: int, threads: int, state: dict,
                 progress: bool) -> dict:
     from sandgen.runtime.report_card import write_report
+    from services.bench.fidelity import bench_fidelity
 
-    report = write_report(model_dir, training, seeds, n=n, threads=threads, fit=state, progress=progress)
+    measured = bench_fidelity(model_dir, training, seeds, n=n, threads=threads, keep_grains=True, progress=progress)
+    report = write_report(model_dir, training, measured, fit=state)
     return {"passed": report["passed"], "failing": sorted({f for s in report["seeds"] for f in s["checks"]["failing"]}),
             "c2st": [s["checks"]["c2st"]["accuracy"] for s in report["seeds"]]}
 

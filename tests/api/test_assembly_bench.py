@@ -7,7 +7,7 @@ import pytest
 from typer.testing import CliRunner
 
 from sandgen.catalog.queries import GrainFilter
-from services.api.assembly_bench import request_body, run_assembly_deficit_bench, summary_table, verdict
+from services.bench.assembly_deficit import request_body, run_assembly_deficit_bench, summary_table, verdict
 from services.cli.main import app
 
 CONTAINER = {"diameter_mm": 0.7, "height_mm": 0.3}

@@ -1,10 +1,13 @@
 """The house's layers: the library (shared/sandgen) never imports the services, and no module
 imports itself back through others. The import graph is read from the sources with `ast`, function-level
-imports included (an import inside a function still ties the two modules together)."""
+imports included (an import inside a function still ties the two modules together). The benchmarks have
+one home, services/bench: services/api holds the HTTP app alone."""
 
 from __future__ import annotations
 
 import ast
+import inspect
+import textwrap
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -100,6 +103,27 @@ def test_the_library_never_imports_the_services():
 
 def test_no_import_circles():
     assert cycles(import_graph()) == []
+
+
+def test_the_benchmarks_live_in_services_bench_alone():
+    modules = import_graph()
+    benches = sorted(m for m in modules if "bench" in m and not (m == "services.bench" or m.startswith("services.bench.")))
+    assert benches == []
+    assert "services.bench.catalog" in modules and "services.bench.fidelity" in modules
+
+
+def test_every_bench_command_runs_a_body_from_services_bench():
+    """Each `sandgen bench NAME` command parses and prints; what it measures is imported from services.bench."""
+    from services.cli.main import bench_app
+
+    commands = {}
+    for command in bench_app.registered_commands:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(command.callback)))
+        commands[command.name or command.callback.__name__] = {
+            node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}
+    assert len(commands) >= 15
+    assert [name for name, imported in commands.items()
+            if not any(m.startswith("services.bench.") for m in imported)] == []
 
 
 def test_a_circle_is_found():

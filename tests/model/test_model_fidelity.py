@@ -7,11 +7,11 @@ import pytest
 from scipy.special import erfinv
 from typer.testing import CliRunner
 
+from sandgen.geometry.stats import ks_critical
 from sandgen.model.chance import chance_gaps
 from sandgen.model.fidelity import (
     check_summary,
     decoder_checks,
-    ks_critical,
     legacy_validation_grains,
     markdown_table,
     sample_checks,

@@ -5,7 +5,7 @@ import json
 import numpy as np
 from typer.testing import CliRunner
 
-from sandgen.runtime.latent_diagnostics import channel_groups, spread_ratios
+from services.bench.latents import channel_groups, spread_ratios
 from services.cli.main import app
 
 

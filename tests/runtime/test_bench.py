@@ -33,7 +33,7 @@ def test_bench_sampling_rejects_bad_steps(tiny_model_dir, grain_folder):
 
 
 def test_suggest_prefers_the_cheapest_good_pass_then_the_fewest_failures():
-    from sandgen.runtime.bench import suggest
+    from services.bench.sampling import suggest
 
     def row(sampler, steps, cost, ks, failing):
         return {"sampler": sampler, "steps": steps, "per_grain_s": cost, "ks_D": ks, "failing": failing, "passed": not failing}

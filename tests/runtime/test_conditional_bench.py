@@ -7,7 +7,7 @@ import pytest
 from sandgen.catalog.queries import GrainFilter
 from sandgen.model.condition import descriptor_values, inside, load_space
 from sandgen.model.card import read_card
-from sandgen.runtime.conditional_bench import bench_conditional, markdown_table, paper_boxes, synthetic_reference
+from services.bench.conditional import bench_conditional, markdown_table, paper_boxes, synthetic_reference
 
 
 def test_paper_boxes_are_the_six_ranges():

@@ -8,14 +8,8 @@ import textwrap
 
 from typer.testing import CliRunner
 
-from sandgen.testing.reliability import (
-    read_records,
-    record_bad_input,
-    record_fault,
-    record_schemathesis,
-    record_test,
-    summarise,
-)
+from sandgen.testing.reliability import record_bad_input, record_fault, record_schemathesis, record_test
+from services.bench.reliability import read_records, summarise
 from services.cli.main import app
 
 

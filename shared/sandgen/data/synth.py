@@ -25,8 +25,8 @@ probability stratum, shuffled), so a set of N grains reproduces the gradation cl
 Everything is deterministic per seed (one numpy Generator, fixed draw order).
 
 Limits. Convexity and sphericity depend on the mesh resolution; the fit holds convexity at 600
-vertices, where the real table's 7.3 µm scan resolves finer detail (sandgen.data.resolution measures
-the stand-in's own bias). True sphericity is not fitted. The grains are star-shaped, so no
+vertices, where the real table's 7.3 µm scan resolves finer detail (`sandgen bench resolution`
+measures the stand-in's own bias). True sphericity is not fitted. The grains are star-shaped, so no
 overhangs or re-entrant pockets.
 """
 

@@ -2,7 +2,7 @@
 
 Per evaluation seed, a generated set is compared with the reference (the training grains):
 1. two-sample KS of D, C, F, E, V/D^3, convexity and true sphericity below the 0.1 % critical value
-   1.949 sqrt((n + m) / (n m));
+   c(0.001) sqrt((n + m) / (n m)), c(0.001) = sqrt(-ln(0.0005) / 2) = 1.949 (geometry.stats.ks_critical);
 2. each of D10, D30, D60, mean, median and std inside the 99.9 % band of the gaps an ideal generator
    shows (sandgen.model.chance);
 3. the count of generated grains outside the reference's D range no larger than the ideal
@@ -18,24 +18,16 @@ most 1.5 %, the means of C, F, E and convexity shift by at most 0.01, the mean o
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from sandgen.geometry.stats import size_stats
+from sandgen.geometry.stats import ks_critical, size_stats
 
 #: The descriptors whose distributions the KS check compares (V/D^3 = volume / D^3).
 KS_DESCRIPTORS = ("D", "C", "F", "E", "V/D^3", "convexity", "sphericity")
 #: The size statistics held to the 99.9 % band.
 BAND_STATISTICS = ("D10", "D30", "D60", "mean", "median", "std")
-KS_COEFFICIENT = 1.949  # c(alpha) of the two-sample KS test at alpha = 0.001
 DECODER_BOUNDS = {"D_ratio_median": 0.01, "D_ratio_std": 0.015, "mean_shift": 0.01, "V_D3_mean_rel": 0.02}
 CHANCE_DRAWS = 20_000
-
-
-def ks_critical(n: int, m: int) -> float:
-    """The 0.1 % critical value of the two-sample KS statistic for samples of n and m."""
-    return KS_COEFFICIENT * math.sqrt((n + m) / (n * m))
 
 
 def descriptor_columns(rows: list[dict]) -> dict[str, np.ndarray]:

@@ -1,7 +1,7 @@
 """A model's report card: the fidelity acceptance on seeds its fit did not use, the classifier
 two-sample test, and plots of its grains against its training grains.
 
-    MODEL/report.json   the bench_fidelity report (per seed: KS, size gaps, out of range, C2ST; decoder)
+    MODEL/report.json   the fidelity report (services.bench.fidelity: per seed KS, size gaps, out of range, C2ST; decoder)
     MODEL/report.md     the same as tables, with the plots
     MODEL/plots/        gradation.png, ternary.png, descriptors.png (generated against training grains)
 """
@@ -86,9 +86,14 @@ def markdown(report: dict, card: dict, fit: dict | None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_report(model_dir: Path, training_dir: Path, seeds: list[int], n: int = 1536, threads: int | None = None,
-                 c2st_permutations: int = 5, fit: dict | None = None, progress: bool = False) -> dict:
-    """Measure the card (bench_fidelity with the two-sample test) and write report.json, report.md, plots/.
+def write_report(model_dir: Path, training_dir: Path, report: dict, fit: dict | None = None) -> dict:
+    """Write a measured card as report.json, report.md and plots/.
+
+    Parameters
+    ----------
+    report : the fidelity report of the model against its training grains (services.bench.fidelity's
+    bench_fidelity with keep_grains=True, as `sandgen fit` measures it); its "grains" (per seed) are
+    dropped from what is written, and the first seed's grains are plotted.
 
     Returns
     -------
@@ -98,12 +103,11 @@ def write_report(model_dir: Path, training_dir: Path, seeds: list[int], n: int =
     from sandgen.jsonio import to_json
     from sandgen.model.card import read_card
     from sandgen.model.evaluation import write_plots
-    from sandgen.runtime.fidelity_bench import bench_fidelity
 
     model_dir = Path(model_dir)
-    report = bench_fidelity(model_dir, training_dir, seeds, n=n, threads=threads, c2st_permutations=c2st_permutations,
-                            keep_grains=True, progress=progress)
-    grains = report.pop("grains")[seeds[0]]
+    report = dict(report)
+    first = report["seeds"][0]["seed"]
+    grains = report.pop("grains")[first]
     _, ref_rows = read_manifest(training_dir)
     gen_rows = [g.metrics for g in grains]
     plots_dir = model_dir / PLOTS
@@ -111,7 +115,7 @@ def write_report(model_dir: Path, training_dir: Path, seeds: list[int], n: int =
     histograms = descriptor_histograms(plots_dir / "descriptors.png", gen_rows, ref_rows)
     report["plots"] = {name: f"{PLOTS}/{Path(p).name}" for name, p in
                        (("gradation", gradation), ("ternary", ternary), ("descriptors", histograms))}
-    report["plots_seed"] = seeds[0]
+    report["plots_seed"] = first
     report["n_reference"] = len(ref_rows)
     (model_dir / REPORT_JSON).write_text(to_json(report) + "\n", encoding="utf-8")
     (model_dir / REPORT_MD).write_text(markdown(report, read_card(model_dir), fit), encoding="utf-8")

@@ -2,7 +2,8 @@
 
 Per seed, n grains from the model's default sampler are compared with the reference grains (the
 model's training set), the classifier two-sample test on their surface features among the checks;
-the decoder is judged on the validation grains the autoencoder never saw.
+the decoder is judged on the validation grains the autoencoder never saw. `sandgen fit` measures a
+model's report card with it (sandgen.runtime.report_card.write_report writes what it measured).
 """
 
 from __future__ import annotations

@@ -5,19 +5,21 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import typer
 
-from services.cli.util import emit, fail, progress_enabled
-
-
-def bench_clumps(
-    grains: Path | None = typer.Option(None, "--grains", help="Grain folder (default: synthesise --n stand-in grains)."),
-    n: int = typer.Option(500, "--n", help="Grains to synthesise (sandgen synth --seed 0) without --grains."),
-    accuracy: float | None = typer.Option(None, "--accuracy", help="Clump accuracy (default: the default setting)."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
-) -> None:
+def bench_clumps(grains: Path | None = None, n: int = 500, accuracy: float | None = None,
+                 progress: bool = False) -> dict:
     """Clump every grain at one accuracy: median and 95th percentile of the volume error, the inertia
-    error (largest over the principal moments) and the surface distances; spheres per grain."""
+    error (largest over the principal moments) and the surface distances; spheres per grain.
+
+    Parameters
+    ----------
+    grains : a grain folder, or None for n stand-in grains (`sandgen synth --n n --seed 0`);
+    accuracy : the clump accuracy (None: sandgen.dem.clumps.DEFAULT_ACCURACY).
+
+    Returns
+    -------
+    The report; ValueError for an invalid accuracy, an unreadable folder, n < 1 or no grain clumped.
+    """
     import numpy as np
     from tqdm import tqdm
 
@@ -27,27 +29,27 @@ def bench_clumps(
     try:
         check_accuracy(acc)
     except ValueError as exc:
-        fail(f"--accuracy: {exc}")
+        raise ValueError(f"--accuracy: {exc}") from None
     if grains is not None:
         from sandgen.data.folder import read_grain_folder
 
         try:
             folder = read_grain_folder(grains)
         except (OSError, ValueError) as exc:
-            fail(str(exc))
+            raise ValueError(str(exc)) from None
         meshes, ds, source = folder.meshes, [float(r["D"]) for r in folder.manifest], str(grains)
     else:
         from sandgen.data.synth import synth_grains
         from sandgen.geometry.sphere import min_sphere_diameter
 
         if n < 1:
-            fail("--n must be at least 1")
+            raise ValueError("--n must be at least 1")
         verts, faces = synth_grains(n, 0)
         meshes = [(v, faces) for v in verts]
         ds = [float(min_sphere_diameter(v)) for v in verts]
         source = f"sandgen synth --n {n} --seed 0"
     rows, t0 = [], time.time()
-    for (v, f), d in tqdm(list(zip(meshes, ds)), desc="clumps", unit="grain", disable=not progress_enabled()):
+    for (v, f), d in tqdm(list(zip(meshes, ds)), desc="clumps", unit="grain", disable=not progress):
         try:
             rows.append(make_clump(v, f, acc, d_mm=d).errors)
         except ValueError as exc:
@@ -55,7 +57,7 @@ def bench_clumps(
     seconds = time.time() - t0
     ok = [r for r in rows if "error" not in r]
     if not ok:
-        fail("no grain could be clumped")
+        raise ValueError("no grain could be clumped")
 
     def stats(key: str, absolute: bool = True) -> dict:
         x = np.array([r[key] for r in ok], dtype=np.float64)
@@ -63,7 +65,7 @@ def bench_clumps(
         return {"median": float(np.median(mag)), "p95": float(np.percentile(mag, 95)), "max": float(mag.max()),
                 "mean": float(mag.mean())}
 
-    report = {
+    return {
         "source": source, "grains": len(rows), "failed": len(rows) - len(ok), "accuracy": acc,
         "resolution": DEFAULT_RESOLUTION,
         "spheres_per_grain": stats("n_spheres", absolute=False),
@@ -72,7 +74,3 @@ def bench_clumps(
         "surface_mean_d": stats("surface_mean_d"), "surface_max_d": stats("surface_max_d"),
         "seconds_per_grain": round(seconds / len(rows), 4),
     }
-    v, i, s = report["volume_error_abs"], report["inertia_error"], report["spheres_per_grain"]
-    emit(report, as_json, f"{len(ok)} grains at accuracy {acc:g}: volume error median {v['median']:.2%} "
-                          f"(p95 {v['p95']:.2%}), inertia error median {i['median']:.2%} (p95 {i['p95']:.2%}), "
-                          f"spheres per grain median {s['median']:.0f} (p95 {s['p95']:.0f})")

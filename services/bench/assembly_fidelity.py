@@ -9,10 +9,6 @@ import tempfile
 import time
 from pathlib import Path
 
-import typer
-
-from services.cli.util import emit, fail, need, progress_enabled
-
 
 def _paper_range_c() -> tuple[float, float]:
     from sandgen.paths import PAPER_TABLES
@@ -22,7 +18,7 @@ def _paper_range_c() -> tuple[float, float]:
     return float(lo), float(hi)
 
 
-def _pours(folder: Path, label: str, seeds: list[int], container, filters) -> list[dict]:
+def _pours(folder: Path, label: str, seeds: list[int], container, filters, progress: bool) -> list[dict]:
     from tqdm import tqdm
 
     from sandgen.assembly.deposition import DepositionError
@@ -30,11 +26,11 @@ def _pours(folder: Path, label: str, seeds: list[int], container, filters) -> li
     from sandgen.assembly.selection import reference_pool
 
     out = []
-    for seed in tqdm(seeds, desc=label, unit="pour", disable=not progress_enabled()):
+    for seed in tqdm(seeds, desc=label, unit="pour", disable=not progress):
         try:
             pool, expected, matching = reference_pool(folder, filters, container.volume_mm3, seed)
         except (OSError, ValueError) as exc:
-            fail(f"{label} grains ({folder}): {exc}")
+            raise ValueError(f"{label} grains ({folder}): {exc}") from None
         t = time.time()
         with tempfile.TemporaryDirectory(prefix="sandgen-fidelity-") as tmp:
             try:
@@ -48,44 +44,37 @@ def _pours(folder: Path, label: str, seeds: list[int], container, filters) -> li
     return out
 
 
-def bench_assembly_fidelity(
-    training: Path = typer.Option(..., "--training", help="Grain folder of training grains (sandgen synth ...)."),
-    generated: Path = typer.Option(..., "--generated", help="Grain folder of generated grains (sandgen generate ...)."),
-    pours: int = typer.Option(3, "--pours", help="Pours of each kind (at least 3), seeds --seed, --seed + 1, ..."),
-    seed: int = typer.Option(0, "--seed", help="First seed."),
-    diameter: float = typer.Option(1.4, "--diameter", help="Container diameter, mm (the paper's)."),
-    height: float = typer.Option(2.5, "--height", help="Container height, mm (the paper's)."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
-) -> None:
-    """Pour the paper's range C (D 0.35-0.3535 mm) into its container several times with training
-    grains and with generated grains (different seeds); the generated pours' mean porosity and mean
-    coordination number must lie within the spread (min to max) of the training pours. Exits 1
-    when they do not, or when a pour fails."""
-    need("deposition", "bench assembly-fidelity")
+def bench_assembly_fidelity(training: Path, generated: Path, pours: int = 3, seed: int = 0, diameter: float = 1.4,
+                            height: float = 2.5, progress: bool = False) -> dict:
+    """Pour the paper's range C (D 0.35-0.3535 mm) into its container `pours` times with training grains
+    and with generated grains (seeds seed, seed + 1, ...); the generated pours' mean porosity and mean
+    coordination number must lie within the spread (min to max) of the training pours.
+
+    Returns
+    -------
+    The report: "pours" per kind, and "failed" (the pours that failed) or "verdict" per figure and
+    "holds"; ValueError for fewer than 3 pours, an invalid container or an unreadable folder.
+    """
     import numpy as np
 
     from sandgen.assembly.deposition import Container
     from sandgen.assembly.selection import Filters
 
     if pours < 3:
-        fail("--pours must be at least 3 (the band is the spread of the training pours)")
-    try:
-        container = Container(diameter_mm=diameter, height_mm=height)
-    except ValueError as exc:
-        fail(str(exc))
+        raise ValueError("--pours must be at least 3 (the band is the spread of the training pours)")
+    container = Container(diameter_mm=diameter, height_mm=height)
     d_lo, d_hi = _paper_range_c()
     filters = Filters(d_min=d_lo, d_max=d_hi)
     seeds = list(range(seed, seed + pours))
-    runs = {"training": _pours(training, "training", seeds, container, filters),
-            "generated": _pours(generated, "generated", seeds, container, filters)}
+    runs = {"training": _pours(training, "training", seeds, container, filters, progress),
+            "generated": _pours(generated, "generated", seeds, container, filters, progress)}
     failed = [f"{k} seed {r['seed']}: {r['error']}" for k, rs in runs.items() for r in rs if "error" in r]
     report: dict = {"range": "C", "D_mm": [d_lo, d_hi],
                     "container": {"diameter_mm": diameter, "height_mm": height},
                     "training_folder": str(training), "generated_folder": str(generated), "pours": runs}
     if failed:
         report["failed"] = failed
-        emit(report, as_json, "\n".join(failed))
-        fail(f"{len(failed)} pours failed", code=1)
+        return report
     verdict = {}
     for key in ("porosity", "CN"):
         train = np.array([r[key] for r in runs["training"]])
@@ -97,8 +86,4 @@ def bench_assembly_fidelity(
                         "holds": bool(band[0] <= gen.mean() <= band[1])}
     report["verdict"] = verdict
     report["holds"] = all(v["holds"] for v in verdict.values())
-    lines = [f"{k}: training {v['training_band'][0]:.4g}..{v['training_band'][1]:.4g}, generated mean "
-             f"{v['generated_mean']:.4g} ({'within' if v['holds'] else 'outside'} the band)" for k, v in verdict.items()]
-    emit(report, as_json, "\n".join(lines))
-    if not report["holds"]:
-        raise typer.Exit(1)
+    return report

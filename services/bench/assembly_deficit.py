@@ -43,8 +43,8 @@ def _quiet(_: str) -> None:
 
 
 def range_box(name: str) -> GrainFilter:
-    """The paper's assembly range `name` (A..F) as a box (sandgen.runtime.conditional_bench.paper_boxes)."""
-    from sandgen.runtime.conditional_bench import paper_boxes
+    """The paper's assembly range `name` (A..F) as a box (services.bench.conditional.paper_boxes)."""
+    from services.bench.conditional import paper_boxes
 
     boxes = paper_boxes()
     if name not in boxes:

@@ -22,7 +22,7 @@ import numpy as np
 
 from sandgen.catalog.queries import GrainFilter
 from sandgen.model.condition import descriptor_values, inside
-from sandgen.model.fidelity import ks_critical
+from sandgen.geometry.stats import ks_critical
 from sandgen.paths import PAPER_TABLES
 
 RANGES = "ABCDEF"

@@ -1,4 +1,4 @@
-"""How the shape descriptors of the stand-in depend on mesh resolution.
+"""`sandgen bench resolution`: how the shape descriptors of the stand-in depend on mesh resolution.
 
 The shape model is a field on the sphere (sandgen.data.synth), so the same grains can be evaluated
 on the 600-vertex template and on a finer one. The difference, fine minus 600 vertices, is the bias
@@ -51,3 +51,15 @@ def resolution_bias(n: int = 400, seed: int = 0, fine: int = 10242, shape: Shape
                   "bias_median": float(np.median(diff)), "bias_p5": float(np.percentile(diff, 5)),
                   "bias_p95": float(np.percentile(diff, 95))}
     return {"n": n, "seed": seed, "vertices": [600, fine], "descriptors": out}
+
+
+def bench_resolution(n: int = 400, seed: int = 0, fine: int = 10242, progress: bool = False) -> dict:
+    """resolution_bias of the stand-in, beside the real sand's medians (The Sand Atlas, Ottawa, CC BY 4.0)
+    under the key "real": {"reference": its description, "medians": {descriptor: median}}."""
+    from sandgen.data.sand_atlas import load_reference
+
+    res = resolution_bias(n, seed, fine, progress=progress)
+    info, atlas = load_reference("ottawa")
+    res["real"] = {"reference": info, "medians": {k: float(np.median(atlas[k]))
+                                                  for k in ("flatness", "elongation", "sphericity", "convexity")}}
+    return res
