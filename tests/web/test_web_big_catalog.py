@@ -1,6 +1,8 @@
 """The page over a 50,000-grain catalog (embedded SQLite, no worker): the time to the first grid,
 measured in the browser (the `first-grid` performance mark against the navigation start; figures in
-out/web/load_time.json), the pager, the assembly form and the page of a done assembly.
+out/web/load_time.json), and to its last grain picture (`grid-pictures`: the pictures load after the
+grid; on the first load the server renders them, then they come from its cache and the browser's), the
+pager, the assembly form and the page of a done assembly.
 """
 
 from __future__ import annotations
@@ -14,13 +16,18 @@ from web_helpers import BIG_CATALOG, SHOTS, wait_js
 
 LOADS = 3
 LIMIT_MS = 1000.0
+#: A loose bound on the last picture of the first grid (48 rendered by the server on the first load).
+PICTURES_LIMIT_MS = 10_000.0
 
 
 TIMING = """() => {
   const nav = performance.getEntriesByType('navigation')[0];
   return {first_grid_ms: performance.getEntriesByName('first-grid')[0].startTime,
+          grid_pictures_ms: performance.getEntriesByName('grid-pictures')[0].startTime,
           response_end_ms: nav.responseEnd, dom_content_loaded_ms: nav.domContentLoadedEventEnd,
-          cards: document.querySelectorAll('#grid .card').length};
+          cards: document.querySelectorAll('#grid .card').length,
+          pictures: [...document.querySelectorAll('#grid img.picture')].filter(i => i.dataset.state === 'loaded'
+                                                                               && i.naturalWidth > 0).length};
 }"""
 
 
@@ -29,13 +36,15 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
     loads = []
     for _ in range(LOADS):
         p.goto(big_site.url + "/")
-        wait_js(p, "() => performance.getEntriesByName('first-grid').length")
+        wait_js(p, "() => performance.getEntriesByName('grid-pictures').length")
         loads.append(p.evaluate(TIMING))
         # the charts' requests end before the next load, which then has the server to itself
         wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")
     first = [load["first_grid_ms"] for load in loads]
+    pictures = [load["grid_pictures_ms"] for load in loads]
     result = {"grains": BIG_CATALOG, "catalog": "embedded SQLite", "loads": loads, "first_grid_ms_cold": first[0],
-              "first_grid_ms_median": statistics.median(first)}
+              "first_grid_ms_median": statistics.median(first), "grid_pictures_ms_cold": pictures[0],
+              "grid_pictures_ms_median": statistics.median(pictures)}
     SHOTS.mkdir(parents=True, exist_ok=True)
     (SHOTS / "load_time.json").write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result))
@@ -43,7 +52,7 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
     stats = httpx.get(big_site.url + "/stats", timeout=30).json()
     assert stats["method"] == "sampled" and stats["bounds"]["count"][0] <= BIG_CATALOG <= stats["bounds"]["count"][1]
     assert f"of about {stats['count']:,}" in p.inner_text("#grid-count")
-    assert all(load["cards"] == 48 for load in loads)
+    assert all(load["cards"] == load["pictures"] == 48 for load in loads)
     # the pager walks the cursor of GET /grains: the next 48 in D order, then back
     first_page = p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])")
     for button, expect in (("#page-next", "page 2"), ("#page-prev", "page 1")):
@@ -57,6 +66,7 @@ def test_the_first_grid_of_a_50000_grain_catalog_comes_in_under_a_second(big_sit
             assert min(d for _, d in second) >= max(d for _, d in first_page)
     assert p.eval_on_selector_all("#grid .card", "els => els.map(e => [e.dataset.id, Number(e.dataset.d)])") == first_page
     assert max(first) < LIMIT_MS, result
+    assert max(pictures) < PICTURES_LIMIT_MS, result
 
 
 def test_the_assembly_form_posts_the_ranges_and_opens_the_assembly_page(big_site, page):

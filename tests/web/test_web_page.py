@@ -46,6 +46,7 @@ def test_browse_and_filter_by_a_d_range_and_a_ternary_region(site, page):
     shown = cards(p)
     assert len(shown) == len(api_grains(site)) > 0
     wait_js(p, "() => Number(document.querySelector('#ternary').dataset.points) > 0")
+    wait_js(p, "n => document.querySelector('#grid').dataset.pictures === n", str(len(shown)))  # every card's picture
     SHOTS.mkdir(parents=True, exist_ok=True)
     p.screenshot(path=str(SHOTS / "browse.png"))
 

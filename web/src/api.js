@@ -32,12 +32,12 @@ export function query(params) {
   return text ? `?${text}` : "";
 }
 
-async function call(path, { method = "GET", body, accept = "application/json" } = {}) {
+async function call(path, { method = "GET", body, accept = "application/json", cache = "no-store" } = {}) {
   const headers = { Accept: accept };
   if (apiKey) headers["X-API-Key"] = apiKey;
   if (body !== undefined) headers["Content-Type"] = "application/json";
   const response = await fetch(path, {
-    method, headers, credentials: "omit", cache: "no-store",
+    method, headers, credentials: "omit", cache,
     body: body === undefined ? undefined : JSON.stringify(body),
   });
   if (!response.ok) {
@@ -71,4 +71,22 @@ export function saveBlob(blob, filename) {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+// Show an image of the API in an <img>: by its URL (the browser caches it by its ETag), or, when a key
+// is typed, fetched with the key (keyed reads) and shown from a blob URL, freed once drawn.
+export function setImage(img, path) {
+  if (!apiKey) {
+    img.src = path;
+    return;
+  }
+  call(path, { accept: "image/*", cache: "default" })
+    .then((response) => response.blob())
+    .then((blob) => {
+      const url = URL.createObjectURL(blob);
+      img.addEventListener("load", () => URL.revokeObjectURL(url), { once: true });
+      img.addEventListener("error", () => URL.revokeObjectURL(url), { once: true });
+      img.src = url;
+    })
+    .catch(() => img.dispatchEvent(new Event("error")));
 }

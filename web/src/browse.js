@@ -1,9 +1,12 @@
 // The browse view: the filter panel, the charts of the filtered set and the paged grid of grains.
 import paper from "../../shared/sandgen/reference/f50_paper_tables.json";
-import { getJson } from "./api.js";
+import { getJson, setImage } from "./api.js";
 import { createTernary, drawGradation, gradationPoints } from "./charts.js";
+import { modelParams } from "./models.js";
 
 export const PAGE_SIZE = 48;
+// Pixels of a grain picture (GET /grains/{id}/picture.png, sandgen.geometry.picture.PICTURE_SIZE).
+const PICTURE_SIZE = 112;
 // Points on the ternary chart: all grains of a small set, else SAMPLE_BANDS bands of SAMPLE_PER_BAND
 // grains each, starting at the set's size deciles (so that nothing downloads the whole catalog).
 const SAMPLE_BANDS = 10;
@@ -16,6 +19,10 @@ const fmt = (v, digits = 3) => (v === null || v === undefined ? "-" : Number(v).
 const state = { filter: {}, cursors: [null], page: 0, count: null, countText: "", shown: 0, gridGen: 0, chartGen: 0 };
 let ternary = null;
 let firstGrid = false;
+let firstPictures = false;
+let gridShown;
+// Settles once the first grid is in (or failed): what waits for it does not compete with it.
+export const firstGridDone = new Promise((resolve) => { gridShown = resolve; });
 
 // The filled fields of a form as query parameters (the empty ones are not sent).
 export function filledFields(form) {
@@ -31,6 +38,11 @@ function card(g) {
   a.className = "card";
   a.href = `#/grain/${encodeURIComponent(g.id)}`;
   Object.assign(a.dataset, { id: g.id, d: g.D_mm, c: g.C, f: g.F, e: g.E });
+  const picture = document.createElement("img");
+  picture.className = "picture";
+  picture.width = picture.height = PICTURE_SIZE;
+  picture.alt = `grain ${g.id.slice(0, 8)}`;
+  picture.decoding = "async";
   const bar = document.createElement("span");
   bar.className = "cfe-bar";
   for (const axis of ["C", "F", "E"]) {
@@ -53,8 +65,31 @@ function card(g) {
     dd.dataset.field = name;
     dl.append(dt, dd);
   }
-  a.append(bar, dl);
+  a.append(picture, bar, dl);
   return a;
+}
+
+// Load the pictures of a grid's cards (after the cards are in: the grid does not wait for them); the
+// grid's data-pictures counts those loaded (or failed), and the first grid's are marked when all are.
+function loadPictures(grid, generation) {
+  const pictures = [...grid.querySelectorAll("img.picture")];
+  let settled = 0;
+  grid.dataset.pictures = "0";
+  const done = (event) => {
+    event.target.dataset.state = event.type === "load" ? "loaded" : "failed";
+    if (generation !== state.gridGen) return;
+    settled += 1;
+    grid.dataset.pictures = String(settled);
+    if (settled === pictures.length && !firstPictures) {
+      firstPictures = true;
+      performance.mark("grid-pictures");
+    }
+  };
+  for (const img of pictures) {
+    img.addEventListener("load", done, { once: true });
+    img.addEventListener("error", done, { once: true });
+    setImage(img, `/grains/${encodeURIComponent(img.parentElement.dataset.id)}/picture.png`);
+  }
 }
 
 function showError(element, error) {
@@ -76,6 +111,7 @@ async function loadGrid() {
     const page = await getJson("/grains", { ...state.filter, limit: PAGE_SIZE, cursor: state.cursors[state.page] });
     if (generation !== state.gridGen) return;
     grid.replaceChildren(...page.items.map(card));
+    loadPictures(grid, generation);
     state.shown = page.items.length;
     if (page.next_cursor) state.cursors[state.page + 1] = page.next_cursor;
     else state.cursors.length = state.page + 1;
@@ -102,6 +138,7 @@ async function loadGrid() {
       grid.dataset.loaded = String(Number(grid.dataset.loaded || 0) + 1);
       grid.setAttribute("aria-busy", "false");
     }
+    gridShown();
   }
 }
 
@@ -168,7 +205,7 @@ async function loadCharts() {
 
 // Read the filter panel and reload everything from the first page.
 export function applyFilter() {
-  state.filter = filledFields($("filter-form"));
+  state.filter = { ...filledFields($("filter-form")), ...modelParams() };
   state.cursors = [null];
   state.page = 0;
   ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));

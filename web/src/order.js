@@ -1,6 +1,7 @@
 // The order forms: a generation job (progress polled until done, then the grid reloads) and an assembly.
 import { getJson, postJson } from "./api.js";
 import { filledFields, refresh } from "./browse.js";
+import { modelParams } from "./models.js";
 
 const $ = (id) => document.getElementById(id);
 const POLL_MS = 500;
@@ -37,7 +38,7 @@ async function followJob(job) {
 
 function generationBody(form) {
   const f = filledFields(form);
-  const body = { n: int(f.n) };
+  const body = { n: int(f.n), ...modelParams() };
   if (f.seed !== undefined) body.seed = int(f.seed);
   if (f.steps !== undefined) body.steps = int(f.steps);
   if (f.sampler !== undefined) body.sampler = f.sampler;
@@ -47,7 +48,7 @@ function generationBody(form) {
 // The POST /assemblies body of the assembly form (a range with one side empty is open on that side).
 function assemblyBody(form) {
   const f = filledFields(form);
-  const body = { container: {}, source: f.source, seed: int(f.seed ?? "0"), format: f.format };
+  const body = { container: {}, source: f.source, ...modelParams(), seed: int(f.seed ?? "0"), format: f.format };
   if (f.d_min !== undefined || f.d_max !== undefined) body.size = { d_min: num(f.d_min), d_max: num(f.d_max) };
   for (const axis of ["C", "F", "E"]) {
     const lo = f[`${axis.toLowerCase()}_min`], hi = f[`${axis.toLowerCase()}_max`];

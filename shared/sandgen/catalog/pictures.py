@@ -1,0 +1,93 @@
+"""Grain pictures (sandgen.geometry.picture), rendered once per grain and kept as files.
+
+A grain's mesh never changes, so its picture is made the first time it is asked for and then read
+back: `DATA_DIR/pictures/v<RENDERER_VERSION>/<first two hex digits of the id>/<id>.png`, written
+whole or not at all (a temporary file renamed into place), so processes sharing the data folder
+(an API's workers, several API processes) may render the same grain at once and either copy wins.
+A new renderer version starts a new folder; the old one can be deleted.
+
+Pictures are not made when grains are stored: a picture costs about as much CPU as a worker spends
+on generating the grain, and most grains of a large catalog are never looked at.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+from pathlib import Path
+
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from sandgen.catalog.models import Grain
+from sandgen.geometry.picture import PICTURE_SIZE, RENDERER_VERSION, picture_png
+
+log = logging.getLogger("sandgen.catalog.pictures")
+
+
+def pictures_dir(data_dir: Path) -> Path:
+    """The folder of the current renderer's pictures under a data folder."""
+    return Path(data_dir) / "pictures" / f"v{RENDERER_VERSION}"
+
+
+def picture_path(root: Path, grain_id: str) -> Path:
+    return root / grain_id[:2] / f"{grain_id}.png"
+
+
+def picture_etag(grain_id: str) -> str:
+    """The picture's entity tag: the grain and the renderer (the mesh of a grain never changes)."""
+    return f'"{grain_id}.v{RENDERER_VERSION}.{PICTURE_SIZE}"'
+
+
+def store_picture(root: Path, grain_id: str, png: bytes) -> bool:
+    """Write a picture into the cache atomically; False (logged) when the folder is not writable."""
+    path = picture_path(root, grain_id)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{grain_id}.", suffix=".tmp")
+        try:
+            with os.fdopen(fd, "wb") as out:
+                out.write(png)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+    except OSError as exc:
+        log.warning("grain picture %s not cached: %s", grain_id, exc)
+        return False
+    return True
+
+
+def cached_picture(root: Path, grain_id: str) -> bytes | None:
+    try:
+        return picture_path(root, grain_id).read_bytes()
+    except OSError:
+        return None
+
+
+def grain_exists(session: Session, grain_id: str) -> bool:
+    return session.execute(select(Grain.id).where(Grain.id == grain_id)).first() is not None
+
+
+def grain_picture_png(session: Session, root: Path, grain_id: str) -> bytes | None:
+    """A catalogued grain's picture: from the cache, else rendered from its stored mesh and cached.
+
+    Returns None when there is no such grain; raises LookupError when its mesh reference names no
+    stored mesh (sandgen.catalog.queries.mesh_blob).
+    """
+    from sandgen.catalog import queries
+    from sandgen.catalog.storage import decode_mesh
+
+    if not grain_exists(session, grain_id):
+        return None
+    png = cached_picture(root, grain_id)
+    if png is not None:
+        return png
+    grain = queries.get_grain(session, grain_id, with_mesh=True)
+    if grain is None:  # deleted in between
+        return None
+    vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
+    png = picture_png(vertices, faces)
+    store_picture(root, grain_id, png)
+    return png

@@ -1,0 +1,88 @@
+"""GET /grains/{id}/picture.png: the grain's picture, rendered once and cached, with ETag and Cache-Control."""
+
+import io
+
+import numpy as np
+from PIL import Image
+
+from sandgen.catalog import queries
+from sandgen.catalog.db import session_scope
+from sandgen.catalog.pictures import picture_path, pictures_dir
+from sandgen.catalog.storage import decode_mesh
+from sandgen.geometry.picture import PICTURE_SIZE, picture_png
+
+
+def first_ids(client, n=3):
+    return [g["id"] for g in client.get("/grains", params={"limit": n}).json()["items"]]
+
+
+def test_the_picture_is_the_stored_mesh_rendered_and_is_cached(client, api_catalog):
+    settings = api_catalog[0]
+    grain_id = first_ids(client, 1)[0]
+    cached = picture_path(pictures_dir(settings.sandgen_data_dir), grain_id)
+    assert not cached.exists()
+    r = client.get(f"/grains/{grain_id}/picture.png")
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    image = Image.open(io.BytesIO(r.content))
+    assert image.size == (PICTURE_SIZE, PICTURE_SIZE) and image.mode == "RGBA"
+    alpha = np.asarray(image)[..., 3]
+    assert alpha[0, 0] == 0 and 0.2 < (alpha > 0).mean() < 0.8  # the grain on a transparent ground
+    with session_scope(settings) as s:
+        grain = queries.get_grain(s, grain_id, with_mesh=True)
+        assert r.content == picture_png(*decode_mesh(grain.mesh))
+    assert cached.read_bytes() == r.content  # stored once rendered
+    cached.write_bytes(b"\x89PNG cached")  # and the cache is what is served from then on
+    assert client.get(f"/grains/{grain_id}/picture.png").content == b"\x89PNG cached"
+    cached.unlink()
+
+
+def test_etag_and_cache_control_let_a_browser_keep_it(client):
+    grain_id = first_ids(client, 1)[0]
+    r = client.get(f"/grains/{grain_id}/picture.png")
+    etag = r.headers["etag"]
+    assert etag.startswith('"') and grain_id in etag
+    assert r.headers["cache-control"] == "public, max-age=86400"
+    again = client.get(f"/grains/{grain_id}/picture.png", headers={"If-None-Match": etag})
+    assert again.status_code == 304 and again.content == b"" and again.headers["etag"] == etag
+    assert client.get(f"/grains/{grain_id}/picture.png", headers={"If-None-Match": '"other"'}).status_code == 200
+    # pictures of different grains differ, each with its own tag
+    ids = first_ids(client, 3)
+    shots = [client.get(f"/grains/{i}/picture.png") for i in ids]
+    assert len({s.content for s in shots}) == len({s.headers["etag"] for s in shots}) == 3
+
+
+def test_an_unknown_grain_has_no_picture(client):
+    missing = "00000000-0000-4000-8000-000000000000"
+    for path in (f"/grains/{missing}/picture.png", "/grains/not-a-grain/picture.png"):
+        r = client.get(path)
+        assert r.status_code == 404 and r.json() == {"detail": "no grain with this id"}
+    assert client.get(f"/grains/{missing}/picture.png", headers={"If-None-Match": "*"}).status_code == 404
+
+
+def test_the_picture_is_in_the_openapi_document(client):
+    op = client.get("/openapi.json").json()["paths"]["/grains/{grain_id}/picture.png"]["get"]
+    assert op["operationId"] == "get_grain_picture" and "image/png" in op["responses"]["200"]["content"]
+    assert {"304", "404", "410"} <= set(op["responses"])
+
+
+def add_reference(settings, target: str) -> str:
+    """A grain whose stored mesh is a reference to grain `target` (as bench catalogs share meshes)."""
+    from sandgen.catalog.models import Grain, new_id
+    from sandgen.catalog.storage import mesh_reference
+
+    grain_id = new_id()
+    with session_scope(settings) as s:
+        s.add(Grain(id=grain_id, model_version="bench", batch_index=0, sample_index=0, seed=0, d=0.2, c=0.5, f=0.3,
+                    e=0.2, volume=0.001, area=0.1, watertight=True, n_vertices=600, mesh=mesh_reference(target)))
+    return grain_id
+
+
+def test_a_mesh_reference_draws_its_grains_mesh_and_a_lost_one_is_a_410(client, api_catalog):
+    from sandgen.catalog.models import new_id
+
+    settings = api_catalog[0]
+    source = first_ids(client, 1)[0]
+    shared = add_reference(settings, source)
+    assert client.get(f"/grains/{shared}/picture.png").content == client.get(f"/grains/{source}/picture.png").content
+    r = client.get(f"/grains/{add_reference(settings, new_id())}/picture.png")
+    assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]
