@@ -62,7 +62,7 @@ def test_an_unknown_grain_has_no_picture(client):
 def test_the_picture_is_in_the_openapi_document(client):
     op = client.get("/openapi.json").json()["paths"]["/grains/{grain_id}/picture.png"]["get"]
     assert op["operationId"] == "get_grain_picture" and "image/png" in op["responses"]["200"]["content"]
-    assert {"304", "404", "410"} <= set(op["responses"])
+    assert {"304", "404", "410", "422"} <= set(op["responses"])
 
 
 def add_reference(settings, target: str) -> str:
@@ -86,3 +86,69 @@ def test_a_mesh_reference_draws_its_grains_mesh_and_a_lost_one_is_a_410(client, 
     assert client.get(f"/grains/{shared}/picture.png").content == client.get(f"/grains/{source}/picture.png").content
     r = client.get(f"/grains/{add_reference(settings, new_id())}/picture.png")
     assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]
+
+
+def add_grain(settings, mesh: bytes) -> str:
+    """A grain whose stored mesh bytes are `mesh`."""
+    from sandgen.catalog.models import Grain, new_id
+
+    grain_id = new_id()
+    with session_scope(settings) as s:
+        s.add(Grain(id=grain_id, model_version="damaged", batch_index=0, sample_index=0, seed=0, d=0.2, c=0.5,
+                    f=0.3, e=0.2, volume=0.001, area=0.1, watertight=True, n_vertices=600, mesh=mesh))
+    return grain_id
+
+
+def test_a_damaged_or_empty_stored_mesh_is_a_clear_error_not_a_500(client, api_catalog):
+    import zlib
+
+    from sandgen.catalog.storage import encode_mesh
+    from sandgen.data.synth import synth_grains
+
+    settings = api_catalog[0]
+    verts, faces = synth_grains(1, seed=2)
+    template = encode_mesh(verts[0], faces)
+    bad_faces = faces.copy()
+    bad_faces[0, 0] = 10_000  # a face naming a vertex the mesh lacks
+    damaged = {
+        "truncated": template[:40],
+        "not zlib": b"\x00\x01 no mesh here",
+        "not a PLY": zlib.compress(b"ply\nformat nonsense\n"),
+        "a face beyond the vertices": encode_mesh(verts[0], bad_faces),
+    }
+    for what, blob in damaged.items():
+        grain_id = add_grain(settings, blob)
+        r = client.get(f"/grains/{grain_id}/picture.png")
+        assert r.status_code == 422, (what, r.status_code, r.text)
+        assert r.json()["detail"].startswith(f"grain {grain_id}: its stored mesh cannot be drawn: "), what
+        assert not picture_path(pictures_dir(settings.sandgen_data_dir), grain_id).exists()  # nothing cached
+    r = client.get(f"/grains/{add_grain(settings, b'')}/picture.png")
+    assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]
+
+
+def test_concurrent_first_requests_render_the_picture_once(client, api_catalog, caplog):
+    import logging
+    import threading
+
+    settings = api_catalog[0]
+    grain_id = first_ids(client, 8)[-1]
+    cached = picture_path(pictures_dir(settings.sandgen_data_dir), grain_id)
+    cached.unlink(missing_ok=True)
+    caplog.set_level(logging.INFO, logger="sandgen.catalog.pictures")
+    start = threading.Barrier(8)
+    answers = [None] * 8
+
+    def ask(i):
+        start.wait()
+        answers[i] = client.get(f"/grains/{grain_id}/picture.png")
+
+    threads = [threading.Thread(target=ask, args=(i,)) for i in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(a.status_code == 200 for a in answers)
+    assert len({a.content for a in answers}) == 1 and answers[0].content == cached.read_bytes()
+    rendered = [r for r in caplog.records if r.getMessage().startswith(f"grain picture {grain_id} rendered")]
+    assert len(rendered) == 1, [r.getMessage() for r in rendered]
+    assert sorted(p.name for p in cached.parent.iterdir() if grain_id in p.name) == [cached.name]  # no temporary left

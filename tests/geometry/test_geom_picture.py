@@ -119,3 +119,31 @@ def test_a_degenerate_mesh_gives_an_empty_picture(n):
     v = np.zeros((3, 3)) if n == 0 else np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]], dtype=float)
     rgba = picture.render(v, np.array([[0, 1, 2]]))
     assert rgba.shape == (picture.PICTURE_SIZE, picture.PICTURE_SIZE, 4) and not rgba[..., 3].any()
+
+
+@pytest.mark.parametrize("what, vertices, faces", [
+    ("faces beyond the vertices", np.eye(3), np.array([[0, 1, 3]])),
+    ("negative face index", np.eye(3), np.array([[0, 1, -1]])),
+    ("vertices not (n, 3)", np.zeros((3, 2)), np.array([[0, 1, 2]])),
+    ("faces not integers", np.eye(3), np.array([[0.0, 1.0, 2.0]])),
+    ("no faces", np.eye(3), np.zeros((0, 3), dtype=int)),
+    ("a vertex not finite", np.array([[0, 0, 0], [1, 0, 0], [0, np.nan, 0]]), np.array([[0, 1, 2]])),
+    ("an extent not finite", np.array([[-1e308, 0, 0], [1e308, 0, 0], [0, 1, 0]]), np.array([[0, 1, 2]])),
+    ("too many faces", np.eye(3), np.zeros((picture.MAX_FACES + 1, 3), dtype=int)),
+])
+def test_a_mesh_that_is_not_drawable_is_refused(what, vertices, faces):
+    with pytest.raises(picture.MeshNotDrawable):
+        picture.render(vertices, faces)
+
+
+def test_front_faces_covering_the_picture_many_times_over_are_refused_quickly():
+    """Thousands of large overlapping triangles: refused from their row and pixel counts, before the
+    buffers of their fragments are made."""
+    rng = np.random.default_rng(0)
+    v = rng.normal(size=(30_000, 3))
+    f = np.arange(30_000).reshape(-1, 3)
+    t0 = time.perf_counter()
+    with pytest.raises(picture.MeshNotDrawable, match="times over"):
+        picture.render(v, f)
+    assert time.perf_counter() - t0 < 1.0
+    picture.render(v[:300], f[:100])  # a hundred of them are drawn

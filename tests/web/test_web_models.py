@@ -316,3 +316,28 @@ def test_pictures_and_models_load_with_the_key_when_reads_need_one(keyed_reads_s
     r = httpx.get(f"{site.url}/grains/{shown[0]['id']}/picture.png", headers={"X-API-Key": site.keys["read"]})
     assert r.status_code == 200 and r.headers["cache-control"].startswith("private")
     page.errors[:] = [e for e in page.errors if "401" not in e]
+
+
+def test_a_grain_whose_mesh_cannot_be_drawn_shows_no_picture_and_the_grid_still_completes(models_site, page):
+    from sqlalchemy import delete
+
+    from sandgen.catalog.db import session_scope
+    from sandgen.catalog.models import Grain, new_id
+
+    grain_id = new_id()
+    with session_scope(models_site.settings) as s:  # the smallest grain: the first card of the grid
+        s.add(Grain(id=grain_id, model_version="damaged", batch_index=0, sample_index=0, seed=0, d=1e-4, c=0.5,
+                    f=0.3, e=0.2, volume=1e-12, area=1e-8, watertight=True, n_vertices=600, mesh=b"damaged"))
+    try:
+        p = page.page
+        open_page(p, models_site.url)
+        shown = pictures_loaded(p)  # the grid's count completes with the failed one
+        assert shown[0]["id"] == grain_id and shown[0]["state"] == "failed" and shown[0]["w"] == 0
+        assert all(c["state"] == "loaded" and c["w"] for c in shown[1:])
+        assert p.get_attribute("#grid .card >> nth=0 >> img.picture", "title") == "no picture of this grain"
+        r = httpx.get(f"{models_site.url}/grains/{grain_id}/picture.png", headers={"X-API-Key": models_site.keys["read"]})
+        assert r.status_code == 422 and "cannot be drawn" in r.json()["detail"]
+        page.errors[:] = [e for e in page.errors if "422" not in e]
+    finally:
+        with session_scope(models_site.settings) as s:
+            s.execute(delete(Grain).where(Grain.id == grain_id))

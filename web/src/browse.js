@@ -77,6 +77,7 @@ function loadPictures(grid, generation) {
   grid.dataset.pictures = "0";
   const done = (event) => {
     event.target.dataset.state = event.type === "load" ? "loaded" : "failed";
+    if (event.type === "error") event.target.title = "no picture of this grain";
     if (generation !== state.gridGen) return;
     settled += 1;
     grid.dataset.pictures = String(settled);

@@ -13,6 +13,11 @@ and zlib only.
 
 The faces are taken to be wound consistently (counter-clockwise seen from outside, as every stored
 grain is); a mesh wound the other way round as a whole is turned (its signed volume is negative).
+
+The cost is bounded whatever the mesh: a mesh that is not a triangle mesh (wrong shapes, faces naming
+vertices it lacks, coordinates that are not finite) or that is larger than MAX_VERTICES / MAX_FACES,
+or whose front faces would cover the picture more than MAX_OVERDRAW times over (a closed grain covers
+it about once), raises MeshNotDrawable before any buffer of its size is made.
 """
 
 from __future__ import annotations
@@ -37,8 +42,38 @@ AMBIENT, DIFFUSE = 0.28, 0.72
 COLOUR = np.array([214.0, 178.0, 122.0])
 FILL = 0.92
 SUPERSAMPLE = 2
+#: Bounds on what is drawn (a stored grain has 600 vertices and about 1,200 faces).
+MAX_VERTICES = 200_000
+MAX_FACES = 400_000
+#: Most pixels the front faces may cover, as a multiple of the (supersampled) picture's pixels.
+MAX_OVERDRAW = 32
 #: Each thread's z-buffer and light buffer, reused (fresh arrays of this size cost page faults each time).
 _buffers = threading.local()
+
+
+class MeshNotDrawable(ValueError):
+    """The mesh is not a drawable triangle mesh, or is beyond the bounds on the cost of drawing it."""
+
+
+def checked_mesh(vertices, faces) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices (n, 3) float64, faces (m, 3) int64) of a drawable mesh; MeshNotDrawable otherwise."""
+    try:
+        v = np.asarray(vertices, dtype=np.float64)
+        f = np.asarray(faces)
+    except (TypeError, ValueError) as exc:
+        raise MeshNotDrawable(f"not numeric arrays: {exc}") from None
+    if v.ndim != 2 or v.shape[1] != 3 or len(v) == 0:
+        raise MeshNotDrawable(f"vertices of shape {v.shape}, not (n, 3)")
+    if f.ndim != 2 or f.shape[1] != 3 or len(f) == 0 or not np.issubdtype(f.dtype, np.integer):
+        raise MeshNotDrawable(f"faces of shape {f.shape} and type {f.dtype}, not (m, 3) integers")
+    if len(v) > MAX_VERTICES or len(f) > MAX_FACES:
+        raise MeshNotDrawable(f"{len(v)} vertices and {len(f)} faces: more than the {MAX_VERTICES} and "
+                              f"{MAX_FACES} a picture is drawn from")
+    if f.min() < 0 or f.max() >= len(v):
+        raise MeshNotDrawable(f"faces name vertices {f.min()}..{f.max()} of {len(v)}")
+    if not np.isfinite(v).all() or not np.isfinite(v.max(axis=0) - v.min(axis=0)).all():
+        raise MeshNotDrawable("vertex coordinates that are not finite, or an extent that is not")
+    return v, f.astype(np.int64, copy=False)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -76,6 +111,12 @@ def _buffers_of(n: int) -> tuple[np.ndarray, np.ndarray]:
     return z, light
 
 
+def _bound(work: int, n: int, what: str) -> None:
+    if work > MAX_OVERDRAW * n * n:
+        raise MeshNotDrawable(f"{work} {what}: the front faces cover the picture more than {MAX_OVERDRAW} "
+                              "times over")
+
+
 def _rasterise(xy: np.ndarray, depth: np.ndarray, shade: np.ndarray, faces: np.ndarray, n: int):
     """Scan-convert the front faces into an n x n z-buffer (pixel units, x right, y down; pixel (i, j)
     has its centre at (i + 0.5, j + 0.5) and belongs to a face when the centre lies inside it).
@@ -101,6 +142,7 @@ def _rasterise(xy: np.ndarray, depth: np.ndarray, shade: np.ndarray, faces: np.n
     first_row = np.clip(np.ceil(Y[:, 0] - 0.5), 0, n).astype(np.int32)
     last_row = np.clip(np.floor(Y[:, 2] - 0.5), -1, n - 1).astype(np.int32)
     rows = np.maximum(last_row - first_row + 1, 0)
+    _bound(int(rows.sum()), n, "face rows")
     t = np.repeat(np.arange(len(f), dtype=np.int32), rows)  # one span per face and row
     row = np.arange(len(t), dtype=np.int32) - np.repeat(np.cumsum(rows, dtype=np.int32) - rows - first_row, rows)
     yc = row + 0.5
@@ -113,6 +155,7 @@ def _rasterise(xy: np.ndarray, depth: np.ndarray, shade: np.ndarray, faces: np.n
     c0 = np.clip(np.ceil(np.minimum(xa, xb) - 0.5), 0, n).astype(np.int32)
     c1 = np.clip(np.floor(np.maximum(xa, xb) - 0.5), -1, n - 1).astype(np.int32)
     count = np.maximum(c1 - c0 + 1, 0)
+    _bound(int(count.sum()), n, "covered pixels")
     span = np.repeat(np.arange(len(t), dtype=np.int32), count)
     local = np.arange(len(span), dtype=np.int32) - np.repeat(np.cumsum(count, dtype=np.int32) - count, count)
     pix = np.repeat(row * n + c0, count) + local
@@ -132,9 +175,11 @@ def _rasterise(xy: np.ndarray, depth: np.ndarray, shade: np.ndarray, faces: np.n
 
 
 def render(vertices: np.ndarray, faces: np.ndarray, size: int = PICTURE_SIZE) -> np.ndarray:
-    """The grain's picture as a (size, size, 4) uint8 RGBA array (transparent background)."""
-    v = np.asarray(vertices, dtype=np.float64) @ camera().T
-    f = np.asarray(faces, dtype=np.int64)
+    """The grain's picture as a (size, size, 4) uint8 RGBA array (transparent background).
+
+    Raises MeshNotDrawable for a mesh that is not drawn (checked_mesh, MAX_OVERDRAW)."""
+    v, f = checked_mesh(vertices, faces)
+    v = v @ camera().T
     tri = v[f]
     if np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])).sum() < 0:  # wound inward
         f = f[:, ::-1]
