@@ -152,3 +152,32 @@ def test_concurrent_first_requests_render_the_picture_once(client, api_catalog, 
     rendered = [r for r in caplog.records if r.getMessage().startswith(f"grain picture {grain_id} rendered")]
     assert len(rendered) == 1, [r.getMessage() for r in rendered]
     assert sorted(p.name for p in cached.parent.iterdir() if grain_id in p.name) == [cached.name]  # no temporary left
+
+
+def _store_many(args):
+    from sandgen.catalog.pictures import store_picture
+
+    root, grain_id, payload, times = args
+    return all(store_picture(root, grain_id, payload) for _ in range(times))
+
+
+def test_processes_writing_one_picture_at_once_leave_one_whole_copy(tmp_path):
+    """As API processes sharing a data folder do: each write is whole (renamed into place), so a reader
+    sees one writer's picture or the other's, never a mix or a part."""
+    import multiprocessing
+
+    from sandgen.catalog.pictures import cached_picture
+
+    grain_id = "0123abcd-0000-4000-8000-000000000000"
+    payloads = [bytes([k]) * 200_000 for k in (1, 2)]
+    seen = set()
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        done = pool.map_async(_store_many, [(tmp_path, grain_id, p, 40) for p in payloads])
+        while not done.ready():
+            got = cached_picture(tmp_path, grain_id)
+            if got is not None:
+                seen.add(got)
+        assert done.get() == [True, True]
+    assert seen <= set(payloads) and seen
+    assert cached_picture(tmp_path, grain_id) in payloads
+    assert [p.name for p in picture_path(tmp_path, grain_id).parent.iterdir()] == [f"{grain_id}.png"]
