@@ -14,7 +14,7 @@ from fastapi import FastAPI
 from sandgen import __version__
 from sandgen.catalog.db import session_factory, upgrade
 from sandgen.config import MAX_GENERATE_N, Settings
-from services.api.routes import assemblies, grains, health, jobs
+from services.api.routes import assemblies, grains, health, jobs, models, pictures
 from services.api.routes.docs import install_docs
 from services.api.routes.web import install_web
 from services.api.security import install_security, report_limiter
@@ -58,7 +58,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.sessionmaker = session_factory(settings)
     app.state.dispatcher = dispatcher_for(settings)
     install_security(app, settings)  # keys, limits, hosts, CORS, body size, 503 on a lost database
-    for module in (health, grains, jobs, assemblies):
+    for module in (health, grains, pictures, jobs, assemblies, models):
         app.include_router(module.router)
     install_docs(app)  # Swagger UI at /docs, no CDN
     install_web(app)  # the catalog page at /

@@ -9,7 +9,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from sandgen.dem.clumps import ACCURACY_RANGE, DEFAULT_ACCURACY
 from sandgen.geometry.io import DEFAULT_FORMAT
-from services.api.schemas import MeshFormatName, _utc
+from services.api.schemas import MeshFormatName, Text, _utc
 
 
 class SizeRange(BaseModel):
@@ -67,6 +67,9 @@ class AssemblyRequest(BaseModel):
     shape: ShapeRange | None = None
     container: ContainerSpec = Field(default_factory=ContainerSpec)
     source: Literal["catalog", "reference"] = "catalog"
+    model: Text | None = Field(default=None, max_length=128, description=(
+        "Model name (GET /models): the grains the catalog lacks are generated with it, and only its grains are "
+        "poured. Omitted: any catalog grains, and the default model for the grains they lack."))
     seed: int = Field(default=0, ge=0, le=2**31 - 1, strict=True)
     format: MeshFormatName = Field(default=DEFAULT_FORMAT, description="Mesh format of the bundle.")
     exports: list[ExportCode] = Field(default_factory=list, max_length=4, description=(

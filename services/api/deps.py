@@ -65,6 +65,12 @@ CFE_HELP = (
 )
 
 
+MODEL_HELP = (
+    "Model name (e.g. `f50-cpu`): the grains that model made, also after it was removed from the service. "
+    "Grains stored before names were kept match `model_version` only."
+)
+
+
 def grain_filter(
     d_min: Annotated[float | None, Query(ge=0, description="Smallest D, mm (inclusive)."), Number] = None,
     d_max: Annotated[float | None, Query(ge=0, description="Largest D, mm (inclusive)."), Number] = None,
@@ -77,13 +83,15 @@ def grain_filter(
     cfe: Annotated[str | None, Query(max_length=200, description=CFE_HELP), AfterValidator(printable)] = None,
     convexity_min: Annotated[float | None, Query(ge=0, le=1, description="Smallest convexity V / V(hull) (inclusive); grains without it are left out."), Number] = None,
     convexity_max: Annotated[float | None, Query(ge=0, le=1, description="Largest convexity (inclusive)."), Number] = None,
-    model: Annotated[str | None, Query(max_length=128, description="Model version."), AfterValidator(printable)] = None,
+    model: Annotated[str | None, Query(max_length=128, description=MODEL_HELP), AfterValidator(printable)] = None,
     job: Annotated[str | None, Query(max_length=36, description="Generation job id."), AfterValidator(printable)] = None,
+    model_version: Annotated[str | None, Query(max_length=128, description="Model version (a model card's `version`)."),
+                             AfterValidator(printable)] = None,
 ) -> GrainFilter:
     """The grain filter of a query string; 422 for inverted ranges or a malformed cfe."""
     return filter_from(dict(d_min=d_min, d_max=d_max, c_min=c_min, c_max=c_max, f_min=f_min, f_max=f_max,
                             e_min=e_min, e_max=e_max, convexity_min=convexity_min, convexity_max=convexity_max,
-                            model=model, job=job), cfe)
+                            model=model, job=job, model_version=model_version), cfe)
 
 
 def _path_id(what: str):
@@ -97,3 +105,16 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
 SessionDep = Annotated[Session, Depends(get_session)]
 FilterDep = Annotated[GrainFilter, Depends(grain_filter)]
 DispatcherDep = Annotated[object, Depends(get_dispatcher)]
+
+
+def unknown_model(exc: ValueError, where: str = "body", field: str = "model") -> HTTPException:
+    """The 422 of a model name the service does not serve: the message and `ctx.known` name those it serves."""
+    return unprocessable(field, str(exc), where, ctx={"known": list(getattr(exc, "known", []))})
+
+
+def resolve_model(settings: Settings, name: str | None, where: str = "body", field: str = "model"):
+    """The directory of model `name` (None: the default model), or the 422 of unknown_model."""
+    try:
+        return settings.resolve_model(name)
+    except ValueError as exc:
+        raise unknown_model(exc, where, field) from None

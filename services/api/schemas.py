@@ -145,6 +145,8 @@ class GrainOut(BaseModel):
 
     id: str
     model_version: str
+    model_name: str | None = Field(default=None, description="The model that made it, by name (e.g. `f50-cpu`; "
+                                                              "null for grains stored before names were kept).")
     job_id: str | None
     batch_index: int
     sample_index: int

@@ -1,7 +1,11 @@
 """`sandgen bench catalog`: insert rate and query latency over a catalog of stand-in grains on PostgreSQL.
 
-The grains are `sandgen synth` grains with their real meshes and metrics. The rows go through the real insert path (sandgen.catalog.jobs.complete_batch, one transaction per
-batch of 128, meshes encoded as stored); the queries go through a real `sandgen serve` process.
+The grains are `sandgen synth` grains with their real meshes and metrics. The rows go through the real
+insert path (sandgen.catalog.jobs.complete_batch, one transaction per batch of 128, meshes encoded as
+stored); the queries go through a real `sandgen serve` process. With `--rows N` (run_rows_bench) the
+catalog is N bulk-loaded rows of two models instead, and every query, with and without `model=`, is
+timed over as many requests as asked for (`--requests`, 200 by default: every p95 comes from at least
+100 of them).
 """
 
 from __future__ import annotations
@@ -123,8 +127,16 @@ def run_catalog_bench(n_grains: int, n_requests: int, database_url: str | None, 
         engine_for(settings.catalog_url).dispose()
 
 
-def _reference_grains(settings: Settings, n: int, seed: int):
-    """n stand-in grains stored through the real insert path; their ids and metrics (bulk.Reference)."""
+#: The two models the rows of `--rows` are split between: (registry name, version). The stand-in grains
+#: stored for real are the first model's.
+BENCH_MODELS = (("bench-a", "bench-a-v1"), ("bench-b", "bench-b-v1"))
+#: Grains per page of the timed GET /grains requests (the API's default).
+PAGE = 100
+
+
+def _reference_grains(settings: Settings, n: int, seed: int, model: tuple[str, str]):
+    """n stand-in grains stored through the real insert path as grains of `model` (name, version);
+    their ids and metrics (bulk.Reference)."""
     from sqlalchemy import select
 
     from sandgen.catalog import jobs
@@ -132,12 +144,13 @@ def _reference_grains(settings: Settings, n: int, seed: int):
     from sandgen.catalog.db import session_scope
     from sandgen.catalog.models import Grain
 
+    name, version = model
     sizes = jobs.batch_sizes(n, 128)
     with session_scope(settings) as s:
-        job_id = jobs.create_generation_job(s, n, {"bench": True}, "bench-synthetic", 128, list(range(len(sizes)))).id
+        job_id = jobs.create_generation_job(s, n, {"bench": True}, version, 128, list(range(len(sizes)))).id
     for index, size in enumerate(sizes):
         with session_scope(settings) as s:
-            jobs.complete_batch(s, job_id, index, _stand_in_records(size, seed * 100_003 + index))
+            jobs.complete_batch(s, job_id, index, _stand_in_records(size, seed * 100_003 + index), model_name=name)
     cols = [Grain.id, *(getattr(Grain, c) for c in jobs.METRIC_COLUMNS)]
     with session_scope(settings) as s:
         rows = s.execute(select(*cols).where(Grain.job_id == job_id)).all()
@@ -160,24 +173,26 @@ def _box(ref, fraction: float, rng: np.random.Generator) -> dict:
     return {k: round(v, 6) for k, v in box.items()}
 
 
-def _plans(settings: Settings, box: dict) -> dict[str, list[str]]:
-    """EXPLAIN (ANALYZE, BUFFERS) of the queries behind GET /grains and GET /stats for one box."""
+def _plans(settings: Settings, params: dict) -> dict[str, list[str]]:
+    """EXPLAIN (ANALYZE, BUFFERS) of the statements behind GET /grains and GET /stats for one query
+    (a box, with or without `model`): the very statements the routes run (queries.page_statement,
+    exact_statement, measures_statement, ...)."""
     from sqlalchemy import func, select, text
 
     from sandgen.catalog import queries
     from sandgen.catalog.db import engine_for
     from sandgen.catalog.models import Grain
 
-    flt = queries.GrainFilter(**box)
-    middle = queries.encode_cursor((box["d_min"] + box["d_max"]) / 2, "00000000-0000-4000-8000-000000000000")
+    flt = queries.GrainFilter(**params)
+    middle = queries.encode_cursor((params["d_min"] + params["d_max"]) / 2, "00000000-0000-4000-8000-000000000000")
     statements = {
-        "GET /grains first page": queries.page_statement(flt, 100),
-        "GET /grains page after a cursor": queries.page_statement(flt, 100, middle),
-        "GET /stats exact attempt": queries.exact_statement(flt, queries.EXACT_LIMIT),
-        "GET /stats bucket-0 probe": queries.where(select(func.count()).select_from(Grain), flt)
-        .where(Grain.sample_bucket == 0),
-        "GET /stats sample (16 buckets)": queries.where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt)
-        .where(Grain.sample_bucket.in_(list(range(16)))),
+        "GET /grains first page": queries.page_statement(flt, PAGE),
+        "GET /grains page after a cursor": queries.page_statement(flt, PAGE, middle),
+        "GET /stats count up to the exact limit": queries.count_upto(flt, queries.EXACT_LIMIT + 1),
+        "GET /stats bucket-0 probe": queries.probe_statement(flt),
+        "GET /stats exact table": queries.exact_statement(flt, queries.EXACT_LIMIT),
+        "GET /stats exact descriptors": queries.measures_statement(flt, limit=queries.EXACT_LIMIT),
+        "GET /stats sample (16 buckets)": queries.measures_statement(flt, buckets=16),
         "GET /stats min and max": queries.where(select(func.min(Grain.d), func.max(Grain.d)), flt),
     }
     out = {}
@@ -188,13 +203,25 @@ def _plans(settings: Settings, box: dict) -> dict[str, list[str]]:
     return out
 
 
+def _model_rows(ref, n_rows: int, seed: int):
+    """Chunks of n_rows synthetic rows, the first half (rounded up) the first bench model's, the rest
+    the second's (each drawn from the reference with a seed of its own)."""
+    from itertools import chain
+
+    from sandgen.catalog.bulk import synthetic_rows
+
+    counts = (n_rows - n_rows // 2, n_rows // 2)
+    return chain.from_iterable(synthetic_rows(ref, n, seed + 1 + k, version, model_name=name)
+                               for k, ((name, version), n) in enumerate(zip(BENCH_MODELS, counts)) if n)
+
+
 def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
-    """COPY n_rows synthetic rows with the grains table's indexes and keys dropped (and the foreign keys
-    that lean on them, such as grain_clumps'), then rebuild them."""
+    """COPY n_rows synthetic rows (of the two bench models) with the grains table's indexes and keys
+    dropped (and the foreign keys that lean on them, such as grain_clumps'), then rebuild them."""
     import psycopg
     from tqdm import tqdm
 
-    from sandgen.catalog.bulk import copy_rows, grain_index_definitions, synthetic_rows
+    from sandgen.catalog.bulk import copy_rows, grain_index_definitions
 
     dsn = settings.catalog_url.replace("postgresql+psycopg://", "postgresql://", 1)
     with psycopg.connect(dsn) as conn:
@@ -210,8 +237,8 @@ def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
         for name, _ in keys:
             conn.execute(f'ALTER TABLE grains DROP CONSTRAINT "{name}"')
         t0 = time.perf_counter()
-        chunks = synthetic_rows(ref, n_rows, seed + 1, "bench-synthetic")
-        loaded = copy_rows(conn, tqdm(chunks, total=-(-n_rows // 100_000), desc="copy", unit="100k rows",
+        chunks = _model_rows(ref, n_rows, seed)
+        loaded = copy_rows(conn, tqdm(chunks, total=-(-n_rows // 100_000) + 1, desc="copy", unit="100k rows",
                                       leave=False, disable=None))
         conn.commit()
         copy_s = time.perf_counter() - t0
@@ -227,21 +254,67 @@ def _bulk_load(settings: Settings, ref, n_rows: int, seed: int) -> dict:
     return {"rows": loaded, "copy_s": copy_s, "rows_per_s": loaded / copy_s, "index_build_s": index_s}
 
 
+def _page_cursor(settings: Settings, params: dict, page: int) -> str | None:
+    """The cursor a client holds when it asks for page `page` (1 = the first) of PAGE grains of a query:
+    that of the last grain of page `page` - 1, as the API encodes it; None when the query has fewer
+    than `page` full pages."""
+    from sqlalchemy import select
+
+    from sandgen.catalog import queries
+    from sandgen.catalog.db import session_scope
+    from sandgen.catalog.models import Grain
+
+    flt = queries.GrainFilter(**params)
+    with session_scope(settings) as s:
+        rows = s.execute(queries.where(select(Grain.d, Grain.id), flt).order_by(Grain.d, Grain.id)
+                         .offset(page * PAGE - 1).limit(1)).all()  # the page's last grain: a full page
+        if not rows:
+            return None
+        d, grain_id = s.execute(queries.where(select(Grain.d, Grain.id), flt).order_by(Grain.d, Grain.id)
+                                .offset((page - 1) * PAGE - 1).limit(1)).one()
+    return queries.encode_cursor(d, grain_id)
+
+
+def _deep_queries(settings: Settings, ref, rng: np.random.Generator, n: int, page: int, total: int,
+                  model: bool) -> list[dict]:
+    """n queries (boxes, of one of the two models when `model`) with at least `page` full pages, each
+    with the cursor of its page `page`; fewer when boxes that large are too rare to find."""
+    share = total / len(BENCH_MODELS) if model else total
+    lo = min(0.1, 1.5 * page * PAGE / share)
+    out, tries = [], 0
+    while len(out) < n and tries < 5 * n:
+        tries += 1
+        params = _box(ref, float(np.exp(rng.uniform(np.log(lo), np.log(0.1)))), rng)
+        if model:
+            params["model"] = BENCH_MODELS[len(out) % len(BENCH_MODELS)][0]
+        cursor = _page_cursor(settings, params, page)
+        if cursor is not None:
+            out.append(params | {"cursor": cursor})
+    return out
+
+
 def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed: int = 0,
-                   n_reference: int = 2048, deep_walks: int = 10) -> dict:
-    """Bulk-load n_rows synthetic rows (bulk.synthetic_rows) and time filtered GET /grains (first page
-    and the page 100 cursors deep) and GET /stats over boxes matching 0.1 % to 10 % of the rows.
+                   n_reference: int = 2048, deep_page: int = 100) -> dict:
+    """Bulk-load n_rows synthetic rows (bulk.synthetic_rows) of two models (BENCH_MODELS, half each) and
+    time, through a real `sandgen serve`, n_requests of each query:
+
+    - `GET /grains` and `GET /stats` over boxes matching 0.1 % to 10 % of the rows (log-uniform), the
+      same boxes with `model=` one of the two models (alternately);
+    - `GET /stats?model=` with no box (every grain of one model);
+    - `GET /grains` page `deep_page` of a box with that many pages (the request that carries the cursor
+      of its page `deep_page` - 1), without and with `model=`.
 
     Parameters
     ----------
     database_url : PostgreSQL URL (tables created if missing), None = a scratch database, dropped after;
-    n_reference : stand-in grains stored for real, whose metrics the rows are drawn from and whose
-    meshes the rows reference; deep_walks : boxes whose pages are followed 100 cursors deep.
+    n_reference : stand-in grains stored for real (as the first model's), whose metrics the rows are
+    drawn from and whose meshes the rows reference; deep_page : the page of the deep-page query (>= 2).
 
     Returns
     -------
-    {"rows", "rows_stored", "load": {...}, "latency": {endpoint: p50/p95/mean ms}, "stats_methods",
-     "matched_fraction": {...}, "plans": {query: EXPLAIN lines}, "table_bytes", ...}
+    {"rows", "rows_stored", "models": {name: rows}, "load": {...}, "latency": {query: p50/p95/mean ms and
+     requests}, "stats_methods": {query: {exact, sampled}}, "matched_fraction": {query: {min, median, max}},
+     "plans": {query: EXPLAIN lines}, "table_bytes", ...}
     """
     import httpx
     from sqlalchemy import func, select, text
@@ -251,15 +324,17 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
     from sandgen.catalog.models import Grain
     from services.api.server import ApiServer
 
+    if deep_page < 2:
+        raise RuntimeError("the deep page is page 2 or later")
     database_url = database_url or Settings().database_url
     if database_url is None:
         with scratch_postgres("sandgen_rows") as url:
-            return run_rows_bench(n_rows, n_requests, url, seed, n_reference, deep_walks)
+            return run_rows_bench(n_rows, n_requests, url, seed, n_reference, deep_page)
     settings = _bench_settings(database_url)
     rng = np.random.default_rng(seed)
     try:
         upgrade(settings.catalog_url)
-        ref = _reference_grains(settings, n_reference, seed)
+        ref = _reference_grains(settings, n_reference, seed, BENCH_MODELS[0])
         load = _bulk_load(settings, ref, n_rows, seed)
         with engine_for(settings.catalog_url).connect() as conn:
             conn.execution_options(isolation_level="AUTOCOMMIT").execute(text("VACUUM ANALYZE grains"))
@@ -267,43 +342,59 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
         with session_scope(settings) as s:
             stored = s.execute(select(func.count()).select_from(Grain)).scalar_one()
             distinct = s.execute(select(func.count(func.distinct(Grain.id)))).scalar_one()
+            per_model = dict(s.execute(select(Grain.model_name, func.count()).group_by(Grain.model_name)).all())
         total = n_rows + len(ref.grain_ids)
+        names = [name for name, _ in BENCH_MODELS]
         fractions = np.exp(rng.uniform(np.log(0.001), np.log(0.1), n_requests))
         boxes = [_box(ref, float(f), rng) for f in fractions]
-        times: dict[str, list[float]] = {"GET /grains": [], "GET /grains page 100": [], "GET /stats": []}
-        methods, matched = {"exact": 0, "sampled": 0}, []
+        deep = {f"GET /grains page {deep_page}": _deep_queries(settings, ref, rng, n_requests, deep_page, total, False),
+                f"GET /grains?model= page {deep_page}": _deep_queries(settings, ref, rng, n_requests, deep_page, total,
+                                                                      True)}
+        times: dict[str, list[float]] = {q: [] for q in (
+            "GET /grains", "GET /grains?model=", "GET /stats", "GET /stats?model=", "GET /stats?model= (no box)",
+            *deep)}
+        methods = {q: {"exact": 0, "sampled": 0} for q in times if q.startswith("GET /stats")}
+        matched: dict[str, list[float]] = {q: [] for q in methods}
+
+        def timed(client, query: str, path: str, params: dict) -> dict:
+            t = time.perf_counter()
+            r = client.get(path, params=params)
+            times[query].append(1000 * (time.perf_counter() - t))
+            body = r.raise_for_status().json()
+            if query in methods:
+                methods[query][body["method"]] += 1
+                scope = total if "model" not in params else per_model.get(params["model"], 0)
+                matched[query].append(body["count"] / max(scope, 1))
+            return body
+
         with ApiServer(settings) as server, httpx.Client(base_url=server.url, timeout=60) as client:
-            client.get("/stats", params=boxes[0]).raise_for_status()  # warm-up
-            for box in tqdm(boxes, desc="queries", leave=False, disable=None):
-                for endpoint in ("/grains", "/stats"):
-                    t = time.perf_counter()
-                    r = client.get(endpoint, params=box)
-                    times[f"GET {endpoint}"].append(1000 * (time.perf_counter() - t))
-                    r.raise_for_status()
-                body = r.json()
-                methods[body["method"]] += 1
-                matched.append(body["count"] / total)
-            for box in tqdm(boxes[:deep_walks], desc="deep pages", leave=False, disable=None):
-                cursor, page = None, 0
-                while page < 100:
-                    params = box | ({"cursor": cursor} if cursor else {})
-                    t = time.perf_counter()
-                    r = client.get("/grains", params=params)
-                    ms = 1000 * (time.perf_counter() - t)
-                    cursor, page = r.raise_for_status().json()["next_cursor"], page + 1
-                    if cursor is None:
-                        break
-                if page == 100:
-                    times["GET /grains page 100"].append(ms)
-        plans = _plans(settings, boxes[int(np.argmax(fractions))])
+            for box in boxes[:3]:  # warm-up: the server's first requests, not timed
+                for path in ("/grains", "/stats"):
+                    client.get(path, params=box).raise_for_status()
+            for i, box in enumerate(tqdm(boxes, desc="queries", leave=False, disable=None)):
+                of_model = box | {"model": names[i % len(names)]}
+                timed(client, "GET /grains", "/grains", box)
+                timed(client, "GET /grains?model=", "/grains", of_model)
+                timed(client, "GET /stats", "/stats", box)
+                timed(client, "GET /stats?model=", "/stats", of_model)
+                timed(client, "GET /stats?model= (no box)", "/stats", {"model": names[i % len(names)]})
+            for query, queries_ in deep.items():
+                for params in tqdm(queries_, desc="deep pages", leave=False, disable=None):
+                    timed(client, query, "/grains", params)
+        largest = boxes[int(np.argmax(fractions))]
+        plans = {f"{name} (largest box)": lines for name, lines in _plans(settings, largest).items()}
+        plans |= {f"{name} (largest box, model={names[0]})": lines
+                  for name, lines in _plans(settings, largest | {"model": names[0]}).items()}
         return {
             "rows": n_rows, "reference_grains": len(ref.grain_ids), "rows_stored": int(stored),
             "rows_expected": total, "lost": total - int(distinct), "duplicated": int(stored) - int(distinct),
-            "database": "postgresql", "load": load, "table_bytes": int(table_bytes),
+            "models": {str(k): int(v) for k, v in per_model.items()},
+            "database": "postgresql", "load": load, "table_bytes": int(table_bytes), "page": PAGE,
+            "deep_page": deep_page,
             "latency": {k: _percentiles(v) for k, v in times.items() if v},
             "stats_methods": methods,
-            "matched_fraction": {"min": float(min(matched)), "median": float(np.median(matched)),
-                                 "max": float(max(matched))},
+            "matched_fraction": {q: {"min": float(min(v)), "median": float(np.median(v)), "max": float(max(v))}
+                                 for q, v in matched.items() if v},
             "plans": plans,
         }
     finally:

@@ -2,7 +2,7 @@
 
 import typer
 
-from services.cli import assembly, families, fit, geometry, model, security, service
+from services.cli import assembly, families, fit, geometry, model, models, security, service
 
 app = typer.Typer(
     help="Synthesise realistic sand grains and granular assemblies.",
@@ -13,5 +13,5 @@ app = typer.Typer(
 bench_app = typer.Typer(help="Benchmarks (figures for the README).", no_args_is_help=True)
 app.add_typer(bench_app, name="bench")
 
-for module in (geometry, families, model, fit, service, assembly, security):
+for module in (geometry, families, model, fit, service, assembly, security, models):
     module.register(app, bench_app)

@@ -102,26 +102,29 @@ def bench_catalog(
     grains: int = typer.Option(50_000, min=1, help="Stand-in grains to store through the real insert path."),
     rows: int = typer.Option(None, min=1, help="Instead: synthetic rows to bulk-load with COPY (meshes shared)."),
     reference_grains: int = typer.Option(2048, min=2, help="With --rows: stand-in grains the rows are drawn from."),
-    requests: int = typer.Option(200, min=1, help="Requests per endpoint."),
+    requests: int = typer.Option(200, min=1, help="Requests per query (a p95 wants at least 100)."),
+    deep_page: int = typer.Option(100, min=2, help="With --rows: the page of the deep-page query."),
     database_url: str = typer.Option(None, help="PostgreSQL URL (default: a scratch database on 127.0.0.1)."),
     seed: int = typer.Option(0),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Insert rate and GET /grains, GET /stats latency over a synthetic catalog on PostgreSQL.
 
-    With --rows, the catalog is N bulk-loaded rows and the queries match 0.1 % to 10 % of them.
+    With --rows, the catalog is N bulk-loaded rows of two models; the boxes match 0.1 % to 10 % of them,
+    and every query is timed with and without `model=`, the deep page (--deep-page) included.
     """
     need("service", "bench catalog")
     from services.bench.catalog import run_catalog_bench, run_rows_bench
 
     try:
         if rows is not None:
-            result = run_rows_bench(rows, requests, database_url, seed, reference_grains)
+            result = run_rows_bench(rows, requests, database_url, seed, reference_grains, deep_page)
         else:
             result = run_catalog_bench(grains, requests, database_url, seed)
     except RuntimeError as exc:
         fail(str(exc))
-    latency = "\n".join(f"{k}: p50 {v['p50_ms']:.1f} ms, p95 {v['p95_ms']:.1f} ms" for k, v in result["latency"].items())
+    latency = "\n".join(f"{k}: p50 {v['p50_ms']:.1f} ms, p95 {v['p95_ms']:.1f} ms (n = {v['requests']})"
+                        for k, v in result["latency"].items())
     if rows is not None:
         text = (f"load: {result['load']['rows_per_s']:.0f} rows/s by COPY, indexes {result['load']['index_build_s']:.0f} s; "
                 f"stored {result['rows_stored']} of {result['rows_expected']}\n" + latency)

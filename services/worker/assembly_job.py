@@ -58,8 +58,24 @@ class DeficitPlan:
         return self.n_generate > 0 and self.basis != "unknown" and self.fraction < deficit.MIN_MATCH_FRACTION
 
 
-def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate:
-    """Expected fraction of the default model's new grains that match the filters (sandgen.assembly.deficit)."""
+def model_version(settings, model: str | None) -> str | None:
+    """The version of model `model` (the grains an assembly naming it pours), None when it names none.
+
+    Raises
+    ------
+    sandgen.model.registry.UnknownModel (a ValueError) for a model the service does not serve.
+    """
+    from sandgen.model.card import read_card
+
+    if model is None:
+        return None
+    path = settings.resolve_model(model)
+    return str(read_card(path).get("version", path.name))
+
+
+def match_estimate(session, settings, filters: Filters, model: str | None = None) -> deficit.MatchEstimate:
+    """Expected fraction of the new grains of `model` (None: the default model) that match the filters
+    (sandgen.assembly.deficit)."""
     from sqlalchemy import func, select
 
     from sandgen.catalog import queries
@@ -68,14 +84,14 @@ def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate
 
     flt = grain_filter(filters)
     try:
-        card = read_card(settings.resolve_model(None))
+        card = read_card(settings.resolve_model(model))
     except ValueError:
         card = {}
     version = card.get("version")
     if version:
         own = session.execute(select(func.count()).select_from(Grain).where(Grain.model_version == version)).scalar_one()
         if own >= deficit.CATALOG_SAMPLE_MIN:
-            matching = queries.count_grains(session, replace(flt, model=version))
+            matching = queries.count_grains(session, replace(flt, model_version=version))
             # half a grain for none seen: a rare range is not taken for an impossible one too early
             return deficit.MatchEstimate((matching + 0.5) / (own + 1), "catalog")
     stats = deficit.card_statistics(card)
@@ -88,9 +104,9 @@ def match_estimate(session, settings, filters: Filters) -> deficit.MatchEstimate
     return deficit.MatchEstimate(1.0, "unknown")
 
 
-def targeted_box(settings, filters: Filters) -> dict | None:
-    """The box of a deficit's generation job: the filters' bounds when the default model is conditional,
-    None for an unconditional model, no model, or no bounds.
+def targeted_box(settings, filters: Filters, model: str | None = None) -> dict | None:
+    """The box of a deficit's generation job: the filters' bounds when the model (None: the default
+    one) is conditional, None for an unconditional model, no model, or no bounds.
 
     Raises
     ------
@@ -100,7 +116,7 @@ def targeted_box(settings, filters: Filters) -> dict | None:
     if not box.as_params():
         return None
     try:
-        model_dir = settings.resolve_model(None)
+        model_dir = settings.resolve_model(model)
     except ValueError:  # no model: request_grains says so
         return None
     try:
@@ -111,8 +127,11 @@ def targeted_box(settings, filters: Filters) -> dict | None:
 
 
 def plan_deficit(session, settings, filters: Filters, container, have: int | None = None,
-                 mean_volume: float | None = None) -> DeficitPlan:
+                 mean_volume: float | None = None, model: str | None = None) -> DeficitPlan:
     """The grains an assembly lacks and the size of the generation job that would cover them.
+
+    `model` names the assembly's model (None: any catalog grain counts, the default model generates);
+    when it is given only that model's grains count.
 
     With a conditional model the job is targeted at the filters' box, so its expected match fraction is
     1 (basis `targeted`); otherwise it is estimated (match_estimate). `have` and `mean_volume` (mm^3)
@@ -129,15 +148,19 @@ def plan_deficit(session, settings, filters: Filters, container, have: int | Non
     from sandgen.catalog.queries import where
 
     if have is None:
-        have, mean_volume = session.execute(
-            where(select(func.count(), func.avg(Grain.volume)), grain_filter(filters))).one()
+        stmt = where(select(func.count(), func.avg(Grain.volume)), grain_filter(filters))
+        version = model_version(settings, model)
+        if version is not None:
+            stmt = stmt.where(Grain.model_version == version)
+        have, mean_volume = session.execute(stmt).one()
     if not have or not mean_volume:
         mean_volume = estimated_volume(session, filters)
     needed = expected_count(container.volume_mm3, float(mean_volume))
     if have >= needed:
         return DeficitPlan(have, needed, 1.0, "catalog", 0)
-    box = targeted_box(settings, filters)
-    est = deficit.MatchEstimate(1.0, "targeted") if box is not None else match_estimate(session, settings, filters)
+    box = targeted_box(settings, filters, model)
+    est = (deficit.MatchEstimate(1.0, "targeted") if box is not None
+           else match_estimate(session, settings, filters, model))
     n = deficit.generation_size(needed - have, est.fraction, settings.sandgen_max_generate)
     return DeficitPlan(have, needed, est.fraction, est.basis, n, box)
 
@@ -167,9 +190,10 @@ def request_grains(session, settings, assembly, plan: DeficitPlan) -> tuple[str,
         check_room(session, owner, work_units(n, bool(plan.box)), settings.sandgen_max_queued_grains,
                    settings.sandgen_max_sampled_per_hour)
     seed = int(assembly.params.get("seed", 0)) * 1000 + assembly.attempts + 17
-    params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": None,
+    model = (assembly.params or {}).get("model")
+    params = {"n": n, "seed": seed, "steps": None, "sampler": None, "backend": None, "model": model,
               "for_assembly": assembly.id} | ({"box": plan.box} if plan.box else {})
-    job = create_model_generation_job(session, n, params, seed, settings.resolve_model(None),
+    job = create_model_generation_job(session, n, params, seed, settings.resolve_model(model),
                                       settings.sandgen_batch_size)
     if owner is not None:
         session.add(JobOwner(job_id=job.id, api_key_id=owner.id))
@@ -232,10 +256,15 @@ def _prepare(s, settings, assembly_id: str) -> dict:
         if not getattr(settings, "sandgen_reference_dir", None):
             return fail("source 'reference' needs SANDGEN_REFERENCE_DIR on the server")
     else:
-        ids, volumes = catalog_candidates(s, filters)
+        try:
+            version = model_version(settings, params.get("model"))
+        except ValueError as exc:  # its model was removed since it was queued
+            return fail(str(exc))
+        ids, volumes = catalog_candidates(s, filters, version)
         # As many as the container is expected to take (the pool draws up to pool_size of them).
         try:
-            plan = plan_deficit(s, settings, filters, container, len(ids), float(volumes.mean()) if len(ids) else None)
+            plan = plan_deficit(s, settings, filters, container, len(ids), float(volumes.mean()) if len(ids) else None,
+                                model=params.get("model"))
         except UnreachableBox as exc:
             return fail(f"only {len(ids)} catalog grains match the filters and the model cannot generate "
                         f"more: {exc}")

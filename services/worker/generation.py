@@ -10,7 +10,6 @@ import os
 import socket
 import time
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 from sqlalchemy import select
@@ -21,27 +20,31 @@ from sandgen.catalog.db import session_scope
 from sandgen.catalog.models import FINAL_STATUSES, Job
 from sandgen.catalog.queries import GrainFilter
 from sandgen.config import Settings
+from services.worker.model_cache import ModelCache
 
 WORKER_NAME = f"{socket.gethostname()}:{os.getpid()}"
 
 
-@lru_cache(maxsize=4)
-def _sampler(model_dir: str, backend: str, threads: int):
-    """One loaded sampler per (model, backend) and process, kept between batches."""
-    from sandgen.runtime import load_sampler
+#: This process's loaded models (services.worker.model_cache), SANDGEN_MODEL_CACHE of them at most.
+MODELS = ModelCache()
 
-    return load_sampler(Path(model_dir), backend=backend, threads=threads)
+
+def _sampler(model_dir: str, backend: str, threads: int, size: int | None = None):
+    """The loaded sampler of a model in this process (loaded on first use, kept between batches)."""
+    return MODELS.get(Path(model_dir), backend, threads, size=size)
 
 
 @dataclass(frozen=True)
 class BatchSample:
     """The grains of one batch; for a targeted job also its grains sampled, the hits inside the box
-    and, when the attempt cap left it short of its n grains, the error it ends with."""
+    and, when the attempt cap left it short of its n grains, the error it ends with; the name of the
+    model directory that generated them (stored with each grain)."""
 
     records: list[jobs.GrainRecord]
     sampled: int | None = None
     hits: int | None = None
     shortfall: str | None = None
+    model_name: str | None = None
 
 
 #: Seconds between two looks at whether a running batch's job has ended (cancelled, or failed).
@@ -84,16 +87,18 @@ def sample_batch(settings: Settings, params: dict, n: int, seed: int, timings: d
     from sandgen.runtime import pipeline, targeted
 
     model_dir = settings.resolve_model(params.get("model"))
-    sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads)
+    sampler = _sampler(str(model_dir), params.get("backend") or settings.sandgen_backend, settings.sandgen_threads,
+                       settings.sandgen_model_cache)
     steps, sampler_name = params.get("steps"), params.get("sampler")
     if not params.get("box"):
         grains = pipeline.make_grains(sampler, n, seed, steps=steps, sampler_name=sampler_name, timings=timings,
                                       should_stop=should_stop)
-        return BatchSample([jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains])
+        return BatchSample([jobs.GrainRecord(g.sample_index, g.vertices, g.faces, g.metrics) for g in grains],
+                           model_name=model_dir.name)
     result = targeted.make_targeted_grains(sampler, GrainFilter(**params["box"]), n, seed, steps=steps,
                                            sampler_name=sampler_name, timings=timings, should_stop=should_stop)
     records = [jobs.GrainRecord(i, g.vertices, g.faces, g.metrics) for i, g in enumerate(result.grains)]
-    return BatchSample(records, result.attempts, result.hits, result.shortfall(n))
+    return BatchSample(records, result.attempts, result.hits, result.shortfall(n), model_dir.name)
 
 
 def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
@@ -135,7 +140,7 @@ def run_batch(settings: Settings, job_id: str, batch_index: int) -> int | None:
     try:
         with session_scope(settings) as s:
             inserted = jobs.complete_batch(s, job_id, batch_index, sample.records, meshes, sampled=sample.sampled,
-                                           hits=sample.hits, shortfall=sample.shortfall)
+                                           hits=sample.hits, shortfall=sample.shortfall, model_name=sample.model_name)
     except IntegrityError as exc:  # a concurrent run of the same batch committed first
         if jobs.insert_is_duplicate(exc):
             return None

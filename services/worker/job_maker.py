@@ -49,9 +49,12 @@ def create_model_generation_job(
     """A generation job of n grains from the model in `model_dir`, batch i seeded batch_seed(seed, i).
 
     `params["box"]` (GrainFilter.as_params of the bounds), when present, makes the job targeted: each
-    batch keeps only grains inside the box. The job records the model's version from its card;
+    batch keeps only grains inside the box. The job records the model's version from its card, and
+    `params["model"]` names the model (its directory's name, the default model's when the request named
+    none), so that its batches are sampled from that model even if the default changes before they run;
     flushed, not committed, not submitted.
     """
     card = read_card(model_dir)
     seeds = [batch_seed(seed, i) for i in range(len(jobs.batch_sizes(n, batch_size)))]
+    params = params | {"model": Path(model_dir).name}
     return jobs.create_generation_job(session, n, params, str(card.get("version", Path(model_dir).name)), batch_size, seeds)

@@ -92,6 +92,9 @@ class Settings(BaseSettings):
     sandgen_max_body_bytes: int = Field(default=65_536, ge=1024, description="Largest request body (413 above).")
     sandgen_reliability_dir: Path = Field(
         default=Path("out") / "reliability", description="Folder of the reliability records the fault tests write.")
+    sandgen_model_cache: int = Field(default=8, ge=1, description=(
+        "Loaded models a worker process keeps, the least recently used dropped first (about 30 MB each for "
+        "the shipped model: `sandgen bench model-memory`)."))
     sandgen_reconcile_s: float = Field(
         default=30.0, gt=0, description="Service mode: seconds between reconciler passes (lost batches re-sent).")
 
@@ -121,18 +124,13 @@ class Settings(BaseSettings):
         return self.sandgen_data_dir / "bundles"
 
     def resolve_model(self, name: str | None) -> Path:
-        """Model directory for a request's `model` (None = the default model).
+        """Model directory for a request's `model` (None = the default model): sandgen.model.registry.
 
         Raises
         ------
-        ValueError when no model of that name exists (no model.json).
+        sandgen.model.registry.UnknownModel (a ValueError) naming the served models, when no model of
+        that name is served (no such sub-folder with a model.json, or no model at all).
         """
-        if name is None:
-            path = self.sandgen_model_dir
-        else:
-            if not name or "/" in name or "\\" in name or name.startswith("."):
-                raise ValueError(f"unknown model {name!r}")
-            path = self.sandgen_model_dir if name == self.sandgen_model_dir.name else self.models_dir / name
-        if not (path / "model.json").is_file():
-            raise ValueError(f"unknown model {name!r}" if name else f"no model at {path} (set SANDGEN_MODEL_DIR)")
-        return path
+        from sandgen.model.registry import ModelRegistry
+
+        return ModelRegistry.of(self).resolve(name)

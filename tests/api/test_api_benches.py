@@ -11,16 +11,21 @@ def _json(output: str) -> dict:
     return json.loads(output[output.index("{"):])
 
 
-def test_bench_catalog_rows_loads_counts_and_answers():
+def test_bench_catalog_rows_loads_two_models_and_times_every_query():
     result = CliRunner().invoke(app, ["bench", "catalog", "--rows", "5000", "--reference-grains", "64",
-                                      "--requests", "4", "--json"])
+                                      "--requests", "4", "--deep-page", "2", "--json"])
     assert result.exit_code == 0, result.output
     out = _json(result.output)
     assert out["rows_stored"] == out["rows_expected"] == 5_064 and out["lost"] == out["duplicated"] == 0
     assert out["load"]["rows"] == 5_000
-    assert set(out["latency"]) >= {"GET /grains", "GET /stats"}
-    assert sum(out["stats_methods"].values()) == 4
-    assert any("Index" in line for line in out["plans"]["GET /grains first page"])
+    assert out["models"] == {"bench-a": 2_564, "bench-b": 2_500}
+    queries = {"GET /grains", "GET /grains?model=", "GET /stats", "GET /stats?model=", "GET /stats?model= (no box)",
+               "GET /grains page 2", "GET /grains?model= page 2"}
+    assert set(out["latency"]) == queries
+    assert all(v["requests"] == 4 for v in out["latency"].values())
+    assert all(sum(m.values()) == 4 for m in out["stats_methods"].values())
+    assert any("Index" in line for line in out["plans"]["GET /grains first page (largest box)"])
+    assert "GET /stats exact descriptors (largest box, model=bench-a)" in out["plans"]
 
 
 def test_bench_pipeline_runs_grains_end_to_end_in_service_mode():

@@ -31,7 +31,8 @@ def test_job_and_batches_are_queued_with_derived_seeds(gen_client, tiny_model_di
     assert r.headers["location"] == job["url"] and job["url"].endswith(f"/jobs/{job['id']}")
     assert (job["status"], job["n_requested"], job["n_done"], job["progress"]) == ("queued", 300, 0, 0.0)
     assert job["batches"] == {"total": 3, "done": 0, "failed": 0}
-    assert job["params"] == {"n": 300, "seed": 9, "steps": 4, "sampler": "respaced", "backend": None, "model": None}
+    assert job["params"] == {"n": 300, "seed": 9, "steps": 4, "sampler": "respaced", "backend": None,
+                            "model": tiny_model_dir.name}  # the default model, by name
     assert client.get(job["url"]).json()["id"] == job["id"]
     with session_scope(settings) as s:
         batches = jobs.job_batches(s, job["id"])

@@ -55,7 +55,7 @@ def test_a_mesh_reference_serves_the_referenced_grains_mesh(client):
                                       "watertight": True, "n_vertices": 600})
         jobs.insert_rows(s, [jobs.grain_row(new_id(), "bench", None, 0, 0, 0, metrics,
                                             mesh_reference(source["id"]), utcnow())])
-    ref = next(g for g in client.get("/grains", params={"model": "bench"}).json()["items"])
+    ref = next(g for g in client.get("/grains", params={"model_version": "bench"}).json()["items"])
     assert client.get(ref["mesh_url"], params={"format": "ply"}).content == \
         client.get(source["mesh_url"], params={"format": "ply"}).content
 
@@ -67,6 +67,6 @@ def test_a_mesh_reference_to_a_missing_grain_is_a_clear_410(client):
                                       "watertight": True, "n_vertices": 600})
         jobs.insert_rows(s, [jobs.grain_row(new_id(), "dangling", None, 0, 0, 0, metrics,
                                             mesh_reference(new_id()), utcnow())])
-    ref = client.get("/grains", params={"model": "dangling"}).json()["items"][0]
+    ref = client.get("/grains", params={"model_version": "dangling"}).json()["items"][0]
     r = client.get(ref["mesh_url"])
     assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]

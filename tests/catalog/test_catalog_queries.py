@@ -68,13 +68,66 @@ def test_pages_cover_each_grain_once_in_d_order(seeded, descending):
     assert ds == sorted(ds, reverse=descending)
 
 
-def test_job_and_model_filters(seeded):
+def test_job_and_model_version_filters(seeded):
     settings, job_id, m = seeded
     with session_scope(settings) as s:
         assert queries.count_grains(s, GrainFilter(job=job_id)) == len(m)
         assert queries.count_grains(s, GrainFilter(job="no-such-job")) == 0
-        assert queries.count_grains(s, GrainFilter(model="synthetic-test")) == len(m)
-        assert queries.count_grains(s, GrainFilter(model="other")) == 0
+        assert queries.count_grains(s, GrainFilter(model_version="synthetic-test")) == len(m)
+        assert queries.count_grains(s, GrainFilter(model_version="other")) == 0
+
+
+def test_the_model_filter_returns_one_models_grains(catalog_settings, catalog_grains):
+    """Grains of two models (and some stored before names were kept): `model` finds one model's by name,
+    in pages, counts and statistics; `model_version` finds them by version, the unnamed ones included."""
+    a, b, old = catalog_grains[:80], catalog_grains[80:170], catalog_grains[170:]
+    seed_catalog(catalog_settings, a, model_version="sand-a-v1", model_name="sand-a", batch_size=32)
+    seed_catalog(catalog_settings, b, model_version="sand-b-v1", model_name="sand-b", batch_size=32)
+    seed_catalog(catalog_settings, old, model_version="sand-a-v1")
+    d_a = np.array([g.metrics["D"] for g in a])
+    with session_scope(catalog_settings) as s:
+        rows, cursor = queries.list_grains(s, GrainFilter(model="sand-a"), limit=1000)
+        assert cursor is None and {r.model_name for r in rows} == {"sand-a"}
+        np.testing.assert_allclose(sorted(r.d for r in rows), np.sort(d_a))
+        seen, cursor = [], None
+        while True:  # keyset pages of one model
+            page, cursor = queries.list_grains(s, GrainFilter(model="sand-b", d_min=0.1), limit=7, cursor=cursor)
+            seen += page
+            if cursor is None:
+                break
+        assert {r.model_name for r in seen} == {"sand-b"}
+        assert len(seen) == sum(g.metrics["D"] >= 0.1 for g in b)
+        assert queries.count_grains(s, GrainFilter(model="sand-b")) == len(b)
+        assert queries.count_grains(s, GrainFilter(model="sand-c")) == 0
+        assert queries.count_grains(s, GrainFilter(model_version="sand-a-v1")) == len(a) + len(old)
+        assert queries.count_grains(s, GrainFilter(model="sand-a", model_version="sand-a-v1")) == len(a)
+        got = queries.filtered_stats(s, GrainFilter(model="sand-a", d_max=0.3))
+    want = summary(*(np.array([g.metrics[k] for g in a if g.metrics["D"] <= 0.3]) for k in "DCFE"))
+    assert got["count"] == want["count"] > 0
+    assert got["size"]["median"] == pytest.approx(want["size"]["median"], rel=1e-12)
+
+
+def test_the_covering_indexes_carry_every_column_stats_reads():
+    """GET /stats reads its rows from an index alone on PostgreSQL (no heap): every column of its
+    statements, with every filter, lies in each covering index (key columns and INCLUDE)."""
+    from sqlalchemy import Column
+    from sqlalchemy.sql import visitors
+
+    from sandgen.catalog.models import Grain
+
+    flt = GrainFilter(d_min=0.1, d_max=0.3, c_min=0.2, c_max=0.8, f_min=0.1, f_max=0.5, e_min=0.1, e_max=0.4,
+                      convexity_min=0.9, convexity_max=0.99, model="m")
+    statements = [queries.measures_statement(flt, buckets=4), queries.measures_statement(flt, limit=10),
+                  queries.packed_statement(queries.measures_statement(flt, buckets=4)), queries.exact_statement(flt, 10),
+                  queries.count_upto(flt, 11), queries.probe_statement(flt)]
+    read = {c.name for stmt in statements for c in visitors.iterate(stmt) if isinstance(c, Column)}
+    assert read >= {"d", "c", "f", "e", "convexity", "flatness", "model_name", "sample_bucket"}
+    indexes = {ix.name: ix for ix in Grain.__table__.indexes}
+    for name, extra in (("ix_grains_d", {"model_name", "sample_bucket"}), ("ix_grains_sample_d", {"model_name"}),
+                        ("ix_grains_model_name_d", {"sample_bucket"}), ("ix_grains_model_name_sample_d", set())):
+        ix = indexes[name]
+        carried = {c.name for c in ix.columns} | set(ix.dialect_options["postgresql"]["include"])
+        assert read - extra <= carried, (name, read - extra - carried)
 
 
 def test_stats_equal_the_geometry_summary(seeded):

@@ -16,7 +16,8 @@ N_ROWS = 30_000
 
 @pytest.fixture(scope="module")
 def loaded():
-    """A PostgreSQL catalog of N_ROWS rows drawn from 256 measured stand-in grains; (settings, rows)."""
+    """A PostgreSQL catalog of N_ROWS rows of model sand-m drawn from 256 measured stand-in grains,
+    vacuumed; (settings, rows)."""
     import psycopg
 
     from sandgen.data.synth import synth_grains
@@ -29,9 +30,12 @@ def loaded():
     with scratch_postgres() as url:
         upgrade(url)
         with psycopg.connect(url.replace("postgresql+psycopg://", "postgresql://")) as conn:
-            assert copy_rows(conn, synthetic_rows(ref, N_ROWS, seed=11, model_version="m", chunk=7_000)) == N_ROWS
+            assert copy_rows(conn, synthetic_rows(ref, N_ROWS, seed=11, model_version="m", chunk=7_000,
+                                                    model_name="sand-m")) == N_ROWS
             conn.commit()
             rows = np.array(conn.execute("SELECT d, c, f, e FROM grains").fetchall())
+        with psycopg.connect(url.replace("postgresql+psycopg://", "postgresql://"), autocommit=True) as conn:
+            conn.execute("VACUUM ANALYZE grains")  # the visibility map that index-only scans need
         yield Settings(database_url=url, celery_broker_url=None), rows
 
 
@@ -83,3 +87,61 @@ def test_large_matches_are_sampled_and_numpy_lies_within_the_bounds(loaded, monk
     spanned = np.mean((matched[:, 0] >= lo) & (matched[:, 0] <= hi))
     sigma = np.sqrt(0.09 / got["sample_size"])
     assert spanned <= (2 * 3.8906 + 3 * np.sqrt(2)) * sigma
+
+
+def _statements(settings, flt) -> list[str]:
+    """The SQL statements filtered_stats runs for a filter."""
+    from sqlalchemy import event
+
+    from sandgen.catalog.db import engine_for
+
+    seen = []
+
+    def record(conn, cursor, statement, *args):
+        seen.append(statement)
+
+    engine = engine_for(settings.catalog_url)
+    event.listen(engine, "before_cursor_execute", record)
+    try:
+        with session_scope(settings) as s:
+            got = queries.filtered_stats(s, flt)
+    finally:
+        event.remove(engine, "before_cursor_execute", record)
+    return got, seen
+
+
+def test_a_set_just_over_the_limit_is_sampled_without_an_exact_attempt(loaded):
+    """Bucket 0 of a set a little over EXACT_LIMIT holds about 10 grains, too few to rule out the exact
+    answer: a count that stops at EXACT_LIMIT + 1 decides, and the exact aggregate never runs."""
+    settings, rows = loaded
+    d = np.sort(rows[:, 0])
+    over = GrainFilter(d_min=float(d[2000]), d_max=float(d[2000 + queries.EXACT_LIMIT + 500]))
+    got, seen = _statements(settings, over)
+    assert got["method"] == "sampled" and 0 < got["sample_fraction"] < 1
+    assert not any("percentile_cont" in sql for sql in seen)
+    assert any("LIMIT" in sql and "count(*)" in sql for sql in seen)
+    within = GrainFilter(d_min=float(d[2000]), d_max=float(d[2000 + queries.EXACT_LIMIT - 500]))
+    got, seen = _statements(settings, within)
+    assert got["method"] == "exact" and got["count"] == queries.EXACT_LIMIT - 499
+    assert any("percentile_cont" in sql for sql in seen)
+
+
+@pytest.mark.parametrize("model", [None, "sand-m"])
+def test_stats_read_the_covering_indexes_alone(loaded, model):
+    """Every statement GET /stats runs on a region is an index-only scan with no heap fetch, with and
+    without `model` (the indexes carry the descriptors the statistics read)."""
+    from sqlalchemy import text
+
+    settings, rows = loaded
+    d = np.sort(rows[:, 0])
+    flt = GrainFilter(d_min=float(d[5000]), d_max=float(d[9000]), c_min=0.2, model=model)
+    statements = {"sample": queries.packed_statement(queries.measures_statement(flt, buckets=64)),
+                  "descriptors": queries.packed_statement(queries.measures_statement(flt, limit=queries.EXACT_LIMIT)),
+                  "exact": queries.exact_statement(flt, queries.EXACT_LIMIT),
+                  "count": queries.count_upto(flt, queries.EXACT_LIMIT + 1), "probe": queries.probe_statement(flt)}
+    with session_scope(settings) as s:
+        for name, stmt in statements.items():
+            sql = str(stmt.compile(dialect=s.connection().dialect, compile_kwargs={"literal_binds": True}))
+            plan = "\n".join(s.execute(text("EXPLAIN (ANALYZE, BUFFERS) " + sql)).scalars())
+            assert "Index Only Scan" in plan and "Heap Fetches: 0" in plan, (name, plan)
+            assert " Index Scan" not in plan and "Seq Scan" not in plan and "Heap Scan" not in plan, (name, plan)

@@ -57,6 +57,7 @@ def test_batches_store_measured_grains_once(worker_settings):
         np.testing.assert_allclose([m[k] for k in ("flatness", "elongation", "sphericity", "convexity")],
                                    [g.flatness, g.elongation, g.sphericity, g.convexity], atol=1e-5)
         assert g.model_version == "tiny" and g.n_vertices == m["n_vertices"]
+        assert g.model_name == worker_settings.sandgen_model_dir.name  # the default model's directory
     with session_scope(worker_settings) as s:
         job = s.get(Job, job_id)
         assert (job.status, job.n_done, job.progress) == ("done", 12, 1.0)

@@ -22,7 +22,7 @@ from sandgen.security.owners import record_assembly_owner, visible
 from sandgen.security.quota import room_left, work_units
 from services.api import idempotency
 from services.api.assembly_schemas import AssemblyOut, AssemblyRequest
-from services.api.deps import AssemblyId, DispatcherDep, SessionDep, SettingsDep, unprocessable
+from services.api.deps import AssemblyId, DispatcherDep, SessionDep, SettingsDep, resolve_model, unprocessable
 from services.api.security import AssembleKey, ViewerKey
 from services.worker.assembly_job import MAX_GENERATION_ROUNDS, plan_deficit
 
@@ -42,9 +42,11 @@ def assembly_out(a: Assembly, request: Request) -> AssemblyOut:
 
 def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest, key) -> None:
     """Refuse up front what the job would fail on or what would overrun the key's queued-grain cap:
-    422 for a reference source the server lacks, a range the model (practically) never makes or, for a
-    conditional model, a box without training grains; 429 when the expected deficit exceeds the grains
-    the key may still queue."""
+    422 for a model the service does not serve, a reference source the server lacks, a range the model
+    (practically) never makes or, for a conditional model, a box without training grains; 429 when the
+    expected deficit exceeds the grains the key may still queue."""
+    if body.model is not None:
+        resolve_model(settings, body.model)  # 422 naming the served models
     if body.source == "reference":
         ref = settings.sandgen_reference_dir
         if ref is None or not Path(ref).is_dir():
@@ -53,7 +55,8 @@ def _check_feasible(session: Session, settings: Settings, body: AssemblyRequest,
         return
     params = body.model_dump(mode="json")
     try:
-        plan = plan_deficit(session, settings, filters_from_params(params), container_from_params(params))
+        plan = plan_deficit(session, settings, filters_from_params(params), container_from_params(params),
+                            model=body.model)
     except UnreachableBox as exc:
         raise unprocessable("size", f"the catalog lacks grains of these ranges and the model cannot generate "
                             f"them: {exc}", "body", ctx={"ranges": exc.ranges}) from None

@@ -18,7 +18,8 @@ from sandgen.extras import MissingExtra, require
 from sandgen.geometry.io import DEFAULT_FORMAT, MESH_FORMATS, mesh_bytes
 from sandgen.model.condition import UnreachableBox
 from services.api import idempotency
-from services.api.deps import DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, filter_from, unprocessable
+from services.api.deps import (DispatcherDep, FilterDep, GrainId, SessionDep, SettingsDep, filter_from, resolve_model,
+                               unprocessable)
 from services.api.routes.jobs import job_out
 from services.api.schemas import (
     BOX_BOUNDS,
@@ -35,9 +36,9 @@ from services.worker.job_maker import UnconditionalModel, check_box, create_mode
 
 router = APIRouter(tags=["grains"])
 
-CSV_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", "D_mm", "C", "F", "E",
-               "volume", "area", "watertight", "n_vertices", "flatness", "elongation", "sphericity", "convexity",
-               "created_at")
+CSV_COLUMNS = ("id", "model_version", "model_name", "job_id", "batch_index", "sample_index", "seed", "D_mm", "C", "F",
+               "E", "volume", "area", "watertight", "n_vertices", "flatness", "elongation", "sphericity",
+               "convexity", "created_at")
 
 
 def mesh_url_template(request: Request) -> str:
@@ -48,7 +49,8 @@ def mesh_url_template(request: Request) -> str:
 def grain_out(row, mesh_url: str) -> GrainOut:
     """A catalog row (Grain or listing row) as the API's grain; mesh_url from mesh_url_template."""
     return GrainOut(
-        id=row.id, model_version=row.model_version, job_id=row.job_id, batch_index=row.batch_index,
+        id=row.id, model_version=row.model_version, model_name=row.model_name, job_id=row.job_id,
+        batch_index=row.batch_index,
         sample_index=row.sample_index, seed=row.seed, D_mm=row.d, C=row.c, F=row.f, E=row.e,
         volume=row.volume, area=row.area, watertight=row.watertight, n_vertices=row.n_vertices,
         flatness=row.flatness, elongation=row.elongation, sphericity=row.sphericity, convexity=row.convexity,
@@ -84,10 +86,7 @@ def generate(body: GenerateRequest, request: Request, response: Response, sessio
     answer and makes no second job."""
     if body.n > settings.sandgen_max_generate:
         raise unprocessable("n", f"n must be at most {settings.sandgen_max_generate}", "body")
-    try:
-        model_dir = settings.resolve_model(body.model)
-    except ValueError as exc:
-        raise unprocessable("model", str(exc), "body") from None
+    model_dir = resolve_model(settings, body.model)
     if settings.embedded and (body.backend or settings.sandgen_backend) == "torch":  # the worker is this machine
         try:
             require("torch", "the torch backend")

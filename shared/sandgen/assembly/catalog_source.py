@@ -42,14 +42,18 @@ def grain_filter(filters: Filters):
                        e_min=e0, e_max=e1).validate()
 
 
-def catalog_candidates(session, filters: Filters) -> tuple[list[str], np.ndarray]:
-    """Ids (sorted) and volumes (mm^3) of the catalog grains matching the filters."""
+def catalog_candidates(session, filters: Filters, model_version: str | None = None) -> tuple[list[str], np.ndarray]:
+    """Ids (sorted) and volumes (mm^3) of the catalog grains matching the filters (and of one model
+    version, when given)."""
     from sqlalchemy import select
 
     from sandgen.catalog.models import Grain
     from sandgen.catalog.queries import where
 
-    rows = session.execute(where(select(Grain.id, Grain.volume), grain_filter(filters)).order_by(Grain.id)).all()
+    stmt = where(select(Grain.id, Grain.volume), grain_filter(filters))
+    if model_version is not None:
+        stmt = stmt.where(Grain.model_version == model_version)
+    rows = session.execute(stmt.order_by(Grain.id)).all()
     return [r[0] for r in rows], np.array([r[1] for r in rows], dtype=np.float64)
 
 

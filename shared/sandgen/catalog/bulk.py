@@ -60,8 +60,9 @@ def _ids(rng: np.random.Generator, n: int) -> list[str]:
     return out
 
 
-def synthetic_rows(ref: Reference, n: int, seed: int, model_version: str, chunk: int = 100_000) -> Iterator[list[tuple]]:
-    """Chunks of n synthetic grain rows (ROW_COLUMNS tuples), reproducible from seed."""
+def synthetic_rows(ref: Reference, n: int, seed: int, model_version: str, chunk: int = 100_000,
+                   model_name: str | None = None) -> Iterator[list[tuple]]:
+    """Chunks of n synthetic grain rows (ROW_COLUMNS tuples) of one model, reproducible from seed."""
     rng = np.random.default_rng(seed)
     refs = [mesh_reference(g) for g in ref.grain_ids]
     now = utcnow()
@@ -74,7 +75,7 @@ def synthetic_rows(ref: Reference, n: int, seed: int, model_version: str, chunk:
         for j in range(size):
             index = start + j
             rows.append((ids[j], model_version, None, index // 128, index % 128, seed,
-                         *(c[j] for c in columns), refs[src[j]], now, sample_bucket(ids[j])))
+                         *(c[j] for c in columns), refs[src[j]], now, sample_bucket(ids[j]), model_name))
         yield rows
 
 

@@ -23,7 +23,7 @@ METRIC_COLUMNS = {"d": "D", "c": "C", "f": "F", "e": "E", "volume": "volume", "a
 ENDED = ("cancelled", "failed")
 #: Every column a stored grain row carries, in COPY order.
 ROW_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed", *METRIC_COLUMNS,
-               "mesh", "created_at", "sample_bucket")
+               "mesh", "created_at", "sample_bucket", "model_name")
 
 
 @dataclass(frozen=True)
@@ -142,10 +142,10 @@ def metric_values(metrics: dict) -> tuple:
 
 
 def grain_row(grain_id: str, model_version: str, job_id: str | None, batch_index: int, sample_index: int,
-              seed: int, metrics: tuple, mesh: bytes, created_at) -> tuple:
-    """One row in ROW_COLUMNS order (metrics: metric_values)."""
+              seed: int, metrics: tuple, mesh: bytes, created_at, model_name: str | None = None) -> tuple:
+    """One row in ROW_COLUMNS order (metrics: metric_values; model_name: the registry name of the model)."""
     return (grain_id, model_version, job_id, batch_index, sample_index, seed, *metrics, mesh, created_at,
-            sample_bucket(grain_id))
+            sample_bucket(grain_id), model_name)
 
 
 def insert_rows(session: Session, rows: list[tuple]) -> None:
@@ -175,12 +175,14 @@ def insert_rows(session: Session, rows: list[tuple]) -> None:
 
 def complete_batch(session: Session, job_id: str, batch_index: int, grains: list[GrainRecord],
                    meshes: list[bytes] | None = None, sampled: int | None = None, hits: int | None = None,
-                   shortfall: str | None = None) -> bool:
+                   shortfall: str | None = None, model_name: str | None = None) -> bool:
     """Insert a batch's grains and mark it done, in the caller's transaction; idempotent.
 
     Parameters
     ----------
     meshes : the grains' stored mesh bytes when already encoded (encode_meshes), else encoded here;
+    model_name : the registry name of the model that generated them (its directory's name), stored with
+    each grain;
     sampled, hits : a targeted batch's grains sampled and grains inside its box;
     shortfall : why a targeted batch has fewer grains than asked (its attempt cap): its grains are
     stored all the same, the batch fails for good with this error (a deterministic outcome, no retry)
@@ -203,7 +205,7 @@ def complete_batch(session: Session, job_id: str, batch_index: int, grains: list
     meshes = encode_meshes(grains) if meshes is None else meshes
     now = utcnow()
     insert_rows(session, [grain_row(new_id(), job.model_version, job_id, batch_index, g.sample_index, batch.seed,
-                                    metric_values(g.metrics), mesh, now)
+                                    metric_values(g.metrics), mesh, now, model_name)
                           for g, mesh in zip(grains, meshes, strict=True)])
     batch.sampled, batch.hits, batch.finished_at = sampled, hits, now
     if shortfall is None:

@@ -111,6 +111,11 @@ def sample_bucket(grain_id: str) -> int:
     return int(grain_id[:4], 16) % SAMPLE_BUCKETS
 
 
+#: The measures GET /stats reads besides D (queries.measures, queries.exact_statement): the covering
+#: indexes carry them, so that the statistics never read the table (a test keeps the two equal).
+COVERED = ("c", "f", "e", "flatness", "elongation", "sphericity", "convexity")
+
+
 class Grain(Base):
     """One catalogued grain: its measures and its mesh (sandgen.catalog.storage encodings, mm)."""
 
@@ -118,6 +123,9 @@ class Grain(Base):
 
     id: Mapped[str] = mapped_column(String(36), primary_key=True, default=new_id)
     model_version: Mapped[str] = mapped_column(String(128))
+    #: The registry name of the model that made the grain (its directory's name, e.g. f50-cpu); null for
+    #: grains stored before names were kept. Removing a model from the registry leaves its grains.
+    model_name: Mapped[str | None] = mapped_column(String(128), nullable=True)
     job_id: Mapped[str | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"), nullable=True)
     batch_index: Mapped[int] = mapped_column(Integer)
     sample_index: Mapped[int] = mapped_column(Integer)
@@ -144,14 +152,17 @@ class Grain(Base):
 
     __table_args__ = (
         UniqueConstraint("job_id", "batch_index", "sample_index", name="uq_grains_job_batch_sample"),
-        # D range + C/F/E region: an index on D carrying C, F, E (covering on PostgreSQL),
-        # with the id for keyset pagination in D order.
-        Index("ix_grains_d", "d", "id", postgresql_include=["c", "f", "e"]),
+        # D range + C/F/E region: an index on D carrying every column GET /stats reads (covering on
+        # PostgreSQL: the statistics are index-only), with the id for keyset pagination in D order.
+        Index("ix_grains_d", "d", "id", postgresql_include=list(COVERED)),
         Index("ix_grains_model_d", "model_version", "d", "id"),
         Index("ix_grains_c", "c"),
         Index("ix_grains_convexity", "convexity"),
         # Sampled statistics of large matches read buckets 0..k-1 of a D range without the heap.
-        Index("ix_grains_sample_d", "sample_bucket", "d", postgresql_include=["c", "f", "e"]),
+        Index("ix_grains_sample_d", "sample_bucket", "d", postgresql_include=list(COVERED)),
+        # The same two for the grains of one model (`model=`).
+        Index("ix_grains_model_name_d", "model_name", "d", "id", postgresql_include=list(COVERED)),
+        Index("ix_grains_model_name_sample_d", "model_name", "sample_bucket", "d", postgresql_include=list(COVERED)),
     )
 
 

@@ -15,7 +15,7 @@ from sandgen.catalog.models import SAMPLE_BUCKETS, Grain, is_row_id
 from sandgen.geometry.stats import DESCRIPTOR_KEYS
 
 #: Columns of a grain listing (everything but the mesh), in CSV order.
-LISTING_COLUMNS = ("id", "model_version", "job_id", "batch_index", "sample_index", "seed",
+LISTING_COLUMNS = ("id", "model_version", "model_name", "job_id", "batch_index", "sample_index", "seed",
                    "d", "c", "f", "e", "volume", "area", "watertight", "n_vertices",
                    "flatness", "elongation", "sphericity", "convexity", "created_at")
 #: bounded axes of the filter: field prefix -> (catalog column, lower limit, upper limit)
@@ -43,11 +43,12 @@ class FilterError(ValueError):
 
 @dataclass(frozen=True)
 class GrainFilter:
-    """Which grains: D in [d_min, d_max] mm, C/F/E and convexity in their ranges, of one model
-    version and/or job.
+    """Which grains: D in [d_min, d_max] mm, C/F/E and convexity in their ranges, of one model (its
+    registry name, e.g. f50-cpu), one model version and/or one job.
 
     Every bound is inclusive and optional (None = open). A convexity bound leaves out grains whose
-    convexity is not measured (catalogued before it was).
+    convexity is not measured (catalogued before it was); a model name leaves out grains stored
+    before names were kept (their model_version still finds them).
     """
 
     d_min: float | None = None
@@ -62,6 +63,7 @@ class GrainFilter:
     convexity_max: float | None = None
     model: str | None = None
     job: str | None = None
+    model_version: str | None = None
 
     def validate(self) -> "GrainFilter":
         """Raise FilterError for lo > hi, a negative D, or C/F/E/convexity outside [0, 1]; return self."""
@@ -153,7 +155,9 @@ def where(stmt: Select, flt: GrainFilter) -> Select:
         if hi is not None:
             stmt = stmt.where(col <= hi)
     if flt.model is not None:
-        stmt = stmt.where(Grain.model_version == flt.model)
+        stmt = stmt.where(Grain.model_name == flt.model)
+    if flt.model_version is not None:
+        stmt = stmt.where(Grain.model_version == flt.model_version)
     if flt.job is not None:
         stmt = stmt.where(Grain.job_id == flt.job)
     return stmt
@@ -248,6 +252,39 @@ def measures(session: Session, flt: GrainFilter, buckets: int | None = None, lim
     buckets : only grains of sample buckets 0..buckets-1 (a uniform sample of buckets / SAMPLE_BUCKETS);
     limit : read at most this many grains (any of them).
     """
+    stmt = measures_statement(flt, buckets, limit)
+    if session.connection().dialect.name == "postgresql":
+        a = _packed_rows(session, stmt)
+    else:
+        a = np.array(_driver_rows(session, stmt), dtype=np.float64).reshape(-1, len(_MEASURED))  # None -> NaN
+    return {k: a[:, i] for i, k in enumerate(_MEASURED)}
+
+
+def packed_statement(stmt: Select) -> Select:
+    """PostgreSQL: the rows of a select of float columns as one bytea, each row its columns' float8
+    values big-endian one after the other (NULL as NaN). Tens of thousands of rows come back as
+    one value, with no row or number object made per grain."""
+    from sqlalchemy import LargeBinary, literal_column, type_coerce
+
+    sub = stmt.subquery()
+    nan = literal_column("'NaN'::float8")
+    row = None
+    for col in sub.c:
+        part = func.float8send(func.coalesce(col, nan))
+        row = part if row is None else row.op("||")(part)
+    return select(type_coerce(func.string_agg(row, literal_column("''::bytea")), LargeBinary))
+
+
+def _packed_rows(session: Session, stmt: Select) -> np.ndarray:
+    """The rows of a select of float columns as an (N, columns) float64 array, read as one bytea
+    (packed_statement)."""
+    blob = session.execute(packed_statement(stmt)).scalar_one()
+    return np.frombuffer(blob or b"", dtype=">f8").reshape(-1, len(stmt.selected_columns)).astype(np.float64)
+
+
+def measures_statement(flt: GrainFilter, buckets: int | None = None, limit: int | None = None) -> Select:
+    """The select of measures(): D, C, F, E and the descriptors of the matching grains. Every column it
+    reads is in the covering indexes (models.COVERED), so on PostgreSQL it is an index-only scan."""
     cols = [Grain.d, Grain.c, Grain.f, Grain.e, *(getattr(Grain, k) for k in DESCRIPTOR_KEYS)]
     stmt = where(select(*cols), flt)
     if buckets is not None:
@@ -255,8 +292,7 @@ def measures(session: Session, flt: GrainFilter, buckets: int | None = None, lim
         stmt = stmt.where(Grain.sample_bucket.in_(list(range(buckets))))
     if limit is not None:
         stmt = stmt.limit(limit)
-    a = np.array(_driver_rows(session, stmt), dtype=np.float64).reshape(-1, len(cols))  # None -> NaN
-    return {k: a[:, i] for i, k in enumerate(_MEASURED)}
+    return stmt
 
 
 def descriptor_table(m: dict[str, np.ndarray]) -> dict | None:
@@ -289,17 +325,17 @@ def exact_statement(flt: GrainFilter, limit: int) -> Select:
     return select(*cols)
 
 
-def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict | None:
-    """PostgreSQL: the exact size and shape table computed by the database over at most `limit`
-    matching grains (percentile_cont is numpy's linear percentile; stddev_pop its population std);
-    None when more than `limit` grains match. The descriptor table is computed here from the matching
-    rows (at most `limit` of them)."""
+def _exact_stats(session: Session, flt: GrainFilter) -> dict:
+    """The exact table of a filter that matches at most EXACT_LIMIT grains. On PostgreSQL the size and
+    shape table is computed by the database (percentile_cont is numpy's linear percentile, stddev_pop
+    its population std) and the descriptor table here from the matching rows' descriptors; elsewhere
+    both from the matching rows."""
     from sandgen.geometry.stats import gradation
 
-    row = session.execute(exact_statement(flt, limit)).one()
+    if session.connection().dialect.name != "postgresql":
+        return _exact(measures(session, flt, limit=EXACT_LIMIT))
+    row = session.execute(exact_statement(flt, EXACT_LIMIT)).one()
     n = int(row[0])
-    if n > limit:
-        return None
     if n == 0:
         return {"count": 0, "size": None, "shape": None, "descriptors": None, "method": "exact"}
     d10, d30, d60, median = row[1]
@@ -309,27 +345,40 @@ def _exact_in_database(session: Session, flt: GrainFilter, limit: int) -> dict |
     for k, axis in enumerate("CFE"):
         mean, med, std = row[6 + 3 * k:9 + 3 * k]
         shape |= {f"{axis}_mean": float(mean), f"{axis}_median": float(med), f"{axis}_std": float(std)}
-    descriptors = descriptor_table(measures(session, flt, limit=limit))  # at most `limit` rows read
+    descriptors = descriptor_table(measures(session, flt, limit=EXACT_LIMIT))
     return {"count": n, "size": size, "shape": shape, "descriptors": descriptors, "method": "exact"}
 
 
-def _exact_within(session: Session, flt: GrainFilter, limit: int) -> dict | None:
-    """The exact table when at most `limit` grains match, else None."""
-    if session.connection().dialect.name == "postgresql":
-        return _exact_in_database(session, flt, limit)
-    m = measures(session, flt, limit=limit + 1)
-    return _exact(m) if len(m["D"]) <= limit else None
+def count_upto(flt: GrainFilter, limit: int) -> Select:
+    """The select of how many grains match, counted up to `limit` (it reads at most `limit` index
+    entries, so its answer is min(matches, limit))."""
+    return select(func.count()).select_from(where(select(literal(1)).select_from(Grain), flt).limit(limit).subquery())
+
+
+def probe_statement(flt: GrainFilter) -> Select:
+    """The select of the matching grains of sample bucket 0 (1 / SAMPLE_BUCKETS of them, expected)."""
+    return where(select(func.count()).select_from(Grain), flt).where(Grain.sample_bucket == 0)
+
+
+def sample_buckets(probe: int) -> int:
+    """Sample buckets to read for about SAMPLE_TARGET grains of a set of more than EXACT_LIMIT grains
+    whose bucket 0 holds `probe` of them: at least 1, fewer than SAMPLE_BUCKETS (a small probe, which
+    says little, is taken for a set of EXACT_LIMIT + 1)."""
+    estimate = max(probe * SAMPLE_BUCKETS, EXACT_LIMIT + 1)
+    return max(1, min(SAMPLE_BUCKETS - 1, -(-SAMPLE_TARGET * SAMPLE_BUCKETS // estimate)))
 
 
 def filtered_stats(session: Session, flt: GrainFilter) -> dict:
     """The paper's size and shape table of the filtered grains (sandgen.geometry.stats.summary keys)
     and the descriptor table of those that have them.
 
-    Up to EXACT_LIMIT matching grains it is exact. Above, it is estimated from the grains of the
-    first k sample buckets (k chosen from bucket 0's count so that about SAMPLE_TARGET grains are
-    read), with each size and shape figure's bounds at sandgen.catalog.sampling.CONFIDENCE; min and
-    max stay exact; the descriptor table is then the sample's (no bounds). Bucket 0's count comes
-    first: when it shows far more than EXACT_LIMIT grains (over 3 times), the exact attempt is skipped.
+    Up to EXACT_LIMIT matching grains it is exact. Above, it is estimated from the grains of the first
+    k sample buckets (k from bucket 0's count, so that about SAMPLE_TARGET grains are read:
+    sample_buckets), with each size and shape figure's bounds at sandgen.catalog.sampling.CONFIDENCE;
+    min and max stay exact; the descriptor table is then the sample's (no bounds). Bucket 0's count
+    comes first: when it shows far more than EXACT_LIMIT grains (over 3 times) the set is sampled at
+    once; else a count that stops at EXACT_LIMIT + 1 (index entries only) decides, so the exact table
+    is computed only when it is the answer.
 
     Returns
     -------
@@ -339,22 +388,19 @@ def filtered_stats(session: Session, flt: GrainFilter) -> dict:
     """
     from sandgen.catalog.sampling import CONFIDENCE, sampled_summary
 
-    probe = int(session.execute(where(select(func.count()).select_from(Grain), flt)
-                                .where(Grain.sample_bucket == 0)).scalar_one())
-    if probe * SAMPLE_BUCKETS <= 3 * EXACT_LIMIT:  # else far more than EXACT_LIMIT match: skip the attempt
-        exact = _exact_within(session, flt, EXACT_LIMIT)
-        if exact is not None:
-            return exact
-    buckets = SAMPLE_BUCKETS if probe == 0 else min(SAMPLE_BUCKETS, -(-SAMPLE_TARGET // probe))
-    if buckets >= SAMPLE_BUCKETS:
-        return _exact(measures(session, flt))
+    probe = int(session.execute(probe_statement(flt)).scalar_one())
+    if probe * SAMPLE_BUCKETS <= 3 * EXACT_LIMIT and (  # else far more than EXACT_LIMIT match
+            int(session.execute(count_upto(flt, EXACT_LIMIT + 1)).scalar_one()) <= EXACT_LIMIT):
+        return _exact_stats(session, flt)
+    buckets = sample_buckets(probe)
     sample = measures(session, flt, buckets=buckets)
-    if len(sample["D"]) < 2:
+    if len(sample["D"]) < 2:  # a sample too small to bound anything: read them all
         return _exact(measures(session, flt))
     lo, hi = session.execute(where(select(func.min(Grain.d), func.max(Grain.d)), flt)).one()
     fraction = buckets / SAMPLE_BUCKETS
     return sampled_summary(sample, fraction, (lo, hi)) | {
-        "descriptors": descriptor_table(sample), "method": "sampled", "sample_fraction": fraction, "sample_size": len(sample["D"]), "confidence": CONFIDENCE}
+        "descriptors": descriptor_table(sample), "method": "sampled", "sample_fraction": fraction,
+        "sample_size": len(sample["D"]), "confidence": CONFIDENCE}
 
 
 def get_grain(session: Session, grain_id: str, with_mesh: bool = False) -> Grain | None:

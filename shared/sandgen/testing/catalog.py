@@ -83,8 +83,9 @@ def ellipsoid_grains(n: int, seed: int = 0, subdivisions: int = 2) -> list[Grain
 
 
 def seed_catalog(settings, records: list[GrainRecord], model_version: str = "synthetic-test",
-                 batch_size: int = 128) -> str:
-    """Store records as a finished generation job (through the real insert path); returns the job id."""
+                 batch_size: int = 128, model_name: str | None = None) -> str:
+    """Store records as a finished generation job of one model (through the real insert path); returns
+    the job id."""
     from sandgen.catalog import jobs
     from sandgen.catalog.db import session_scope
 
@@ -96,6 +97,6 @@ def seed_catalog(settings, records: list[GrainRecord], model_version: str = "syn
     for index, size in enumerate(sizes):
         batch = [GrainRecord(k, r.vertices, r.faces, r.metrics) for k, r in enumerate(records[start:start + size])]
         with session_scope(settings) as s:
-            jobs.complete_batch(s, job_id, index, batch)
+            jobs.complete_batch(s, job_id, index, batch, model_name=model_name)
         start += size
     return job_id
