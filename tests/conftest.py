@@ -14,6 +14,12 @@ tiny_model_dir
 unconditional_tiny_model_dir
     The tiny model with its denoiser retrained unconditionally (`train_diffusion(conditional=False)`)
     and exported again.
+two_sand_models
+    A models folder of two tiny fits (`sandgen fit --preset tiny`, one evaluation seed) from sands of
+    different kinds, `standin` and `angular`, each from 24 grains of its family (sandgen.data.families,
+    STL in µm as scans arrive), each with its training/ folder and report card. Their shapes
+    match neither sand (tiny models); their sizes keep each sand's (angular grains are about three
+    times larger). Read-only: copy a model before changing anything in it.
 tiny_boxes
     GrainFilter boxes against the tiny model's training grains: `wide` (D between their 20th and 80th
     percentiles: every grain scaled to its target D lands inside, so targeted jobs fill up) and
@@ -80,6 +86,20 @@ def unconditional_tiny_model_dir(tiny_model_dir, grain_folder, tmp_path_factory)
     train_diffusion(grain_folder, model_dir, preset="tiny", run_dir=root / "runs", conditional=False, progress=False)
     export_model(model_dir)
     return model_dir
+
+
+@pytest.fixture(scope="session")
+def two_sand_models(tmp_path_factory) -> Path:
+    from sandgen.data.families import generate_family, write_stl_folder
+    from services.trainer.fit import fit
+
+    root = tmp_path_factory.mktemp("two_sands")
+    folder = root / "models"
+    for name in ("standin", "angular"):
+        vertices, faces = generate_family(name, 24, seed=3)
+        write_stl_folder(root / f"{name}-scans", name, 3, vertices, faces)
+        fit(root / f"{name}-scans", folder / name, unit="um", preset="tiny", seeds=(11,), report_n=20, progress=False)
+    return folder
 
 
 @pytest.fixture(scope="session")

@@ -109,7 +109,17 @@ def test_the_benchmarks_live_in_services_bench_alone():
     modules = import_graph()
     benches = sorted(m for m in modules if "bench" in m and not (m == "services.bench" or m.startswith("services.bench.")))
     assert benches == []
-    assert "services.bench.catalog" in modules and "services.bench.fidelity" in modules
+    assert {"services.bench.catalog", "services.bench.fidelity", "services.bench.model_memory"} <= set(modules)
+
+
+def test_the_model_registry_is_the_librarys_and_the_model_cache_the_workers():
+    """One registry (sandgen.model.registry) that the settings, the API and the CLI read, and one cache
+    of loaded models (services.worker.model_cache) that the batches sample from."""
+    graph = import_graph()
+    readers = sorted(m for m, targets in graph.items() if "sandgen.model.registry" in targets)
+    assert {"sandgen.config", "services.api.routes.models", "services.cli.models"} <= set(readers)
+    assert "services.worker.model_cache" in graph["services.worker.generation"]
+    assert not any("model_cache" in t for m, targets in graph.items() if m.startswith("sandgen") for t in targets)
 
 
 def test_every_bench_command_runs_a_body_from_services_bench():

@@ -94,3 +94,20 @@ def test_cli_refuses_what_it_must(cli_env, tiny_model_dir, tmp_path):
     _run("remove", ALPHA, "--force")
     assert not (folder / ALPHA).exists()
     assert json.loads(_run("list", "--json").output)["default"] == BETA  # the first one left
+
+
+def test_bench_model_memory_measures_each_loaded_model(cli_env, tiny_model_dir):
+    """`sandgen bench model-memory`: a fresh process's resident memory before any model and after each
+    load and batch; every model kept loaded costs memory, and the count that fits follows from it."""
+    from services.cli.main import app
+
+    result = CliRunner().invoke(app, ["bench", "model-memory", ALPHA, "--copies", "3", "--n", "4", "--budget-mb",
+                                      "2048", "--json"])
+    assert result.exit_code == 0, result.output
+    out = json.loads(result.output[result.output.index("{"):])
+    steps = out["steps"]
+    assert len(steps) == 3 and out["base_mb"] > 0
+    assert all(b["loaded_mb"] > a["sampled_mb"] for a, b in zip(steps, steps[1:]))  # each load adds memory
+    assert out["per_model_mb"] > 0 and out["first_model_mb"] == pytest.approx(steps[0]["sampled_mb"] - out["base_mb"])
+    room = 2048 - out["base_mb"] - out["first_model_mb"]
+    assert out["models_in_budget"] == 1 + int(room // out["per_model_mb"])
