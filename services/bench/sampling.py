@@ -19,32 +19,32 @@ BATCH = 128
 CURVE_SUBSAMPLE = (128, 128)  # grains x points of the point-cloud metrics in the quality curve
 
 
-def paper_step_cost(threads: int, timing_steps: int = 3, seed: int = 0) -> dict:
-    """Seconds per denoising step of the paper's U-Net in torch fp32 at batch 128 (weights do not
-    change the cost), and the implied per-grain cost of ancestral sampling over 1,000 steps."""
+def paper_step_cost(threads: int, timing_steps: int = 3, seed: int = 0, batch: int = BATCH) -> dict:
+    """Seconds per denoising step of the paper's U-Net in torch fp32 at this batch (the paper's is 128;
+    weights do not change the cost), and the implied per-grain cost of ancestral sampling over 1,000 steps."""
     torch.set_num_threads(threads)
     torch.manual_seed(seed)
     cfg = {k: v for k, v in get_preset("paper")["denoiser"].items() if k != "kind"}
     net = UNet(**{k: tuple(v) if isinstance(v, list) else v for k, v in cfg.items()}).eval()
-    x = torch.randn(BATCH, 784)
-    t = torch.randint(0, 1000, (BATCH,))
+    x = torch.randn(batch, 784)
+    t = torch.randint(0, 1000, (batch,))
     with torch.no_grad():
         net(x, t)  # warm-up
         started = time.perf_counter()
         for _ in range(timing_steps):
             net(x, t)
         per_step = (time.perf_counter() - started) / timing_steps
-    return {"backend": "torch", "precision": "fp32", "sampler": "ancestral", "steps": 1000, "batch_size": BATCH,
+    return {"backend": "torch", "precision": "fp32", "sampler": "ancestral", "steps": 1000, "batch_size": batch,
             "parameters": n_parameters(net), "timed_steps": timing_steps, "per_step_s": per_step,
-            "per_grain_s": per_step * 1000 / BATCH}
+            "per_grain_s": per_step * 1000 / batch}
 
 
-def sampling_cost(sampler, steps: int, sampler_name: str, seed: int) -> float:
-    """Measured seconds per grain of sampling and decoding one batch of 128 grains."""
+def sampling_cost(sampler, steps: int, sampler_name: str, seed: int, batch: int = BATCH) -> float:
+    """Measured seconds per grain of sampling and decoding one batch of grains."""
     sampler.sample(2, seed, steps=2, sampler=sampler_name)  # warm-up
     started = time.perf_counter()
-    sampler.sample(BATCH, seed, steps=steps, sampler=sampler_name, batch_size=BATCH)
-    return (time.perf_counter() - started) / BATCH
+    sampler.sample(batch, seed, steps=steps, sampler=sampler_name, batch_size=batch)
+    return (time.perf_counter() - started) / batch
 
 
 def _curve_row(grains, reference, sampler_name: str, steps: int, per_grain: float, seed: int) -> dict:
@@ -78,22 +78,22 @@ def suggest(curve: list[dict]) -> dict:
 
 def bench_sampling(model_dir: Path | None, reference_dir: Path, n: int = 512, ks=(250, 100, 50, 25, 10),
                    samplers=None, threads: int = 1, timing_steps: int = 3, seed: int = 0,
-                   write_card: bool = False, progress: bool = False) -> dict:
+                   write_card: bool = False, progress: bool = False, batch: int = BATCH) -> dict:
     """The figures of `sandgen bench sampling` (see the module docstring); JSON-ready dict."""
     from sandgen.data.folder import read_grain_folder
 
     torch.set_num_threads(threads)
     sampler = load_sampler(model_dir, backend="onnx", threads=threads)
     names = samplers or [sampler.default_sampler]
-    paper = paper_step_cost(threads, timing_steps, seed)
-    default_cost = sampling_cost(sampler, sampler.default_steps, sampler.default_sampler, seed)
+    paper = paper_step_cost(threads, timing_steps, seed, batch)
+    default_cost = sampling_cost(sampler, sampler.default_steps, sampler.default_sampler, seed, batch)
     default = {"backend": "onnx", "sampler": sampler.default_sampler, "steps": sampler.default_steps,
-               "batch_size": BATCH, "per_grain_s": default_cost, "model_version": sampler.model_version}
+               "batch_size": batch, "per_grain_s": default_cost, "model_version": sampler.model_version}
     reference = read_grain_folder(reference_dir)
     curve = []
     for name in names:
         for k in ks:
-            cost = sampling_cost(sampler, k, name, seed)
+            cost = sampling_cost(sampler, k, name, seed, batch)
             grains = make_grains(sampler, n, seed, steps=k, sampler_name=name, progress=progress)
             curve.append(_curve_row(grains, reference, name, k, cost, seed))
     result = {"threads": threads, "paper": paper, "default": default, "ratio": paper["per_grain_s"] / default_cost,

@@ -312,6 +312,8 @@ def bench_sampling_cmd(
     samplers: Optional[str] = typer.Option(None, "--samplers", help="Comma-separated samplers for the curve (default: the model's)."),
     threads: int = typer.Option(1, help="Threads for both backends (the same for a fair ratio)."),
     timing_steps: int = typer.Option(3, help="Timed U-Net steps of the paper's method."),
+    batch: int = typer.Option(128, "--batch", min=1, max=1024,
+                              help="Batch size of both timings (the paper's is 128)."),
     seed: int = typer.Option(0, help="Sampling seed."),
     write_card: bool = typer.Option(False, help="Store the suggested default K and the figures in model.json."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
@@ -332,10 +334,10 @@ def bench_sampling_cmd(
     try:
         res = bench_sampling(model, reference, n=n, ks=k_list, samplers=samplers.split(",") if samplers else None,
                              threads=threads, timing_steps=timing_steps, seed=seed, write_card=write_card,
-                             progress=progress_enabled())
+                             progress=progress_enabled(), batch=batch)
     except (ValueError, FileNotFoundError) as exc:
         fail(str(exc))
-    lines = [f"paper method (torch U-Net, ancestral 1000): {res['paper']['per_step_s']:.3f} s/step at batch 128, "
+    lines = [f"paper method (torch U-Net, ancestral 1000): {res['paper']['per_step_s']:.3f} s/step at batch {res['paper']['batch_size']}, "
              f"{res['paper']['per_grain_s']:.3f} s/grain",
              f"default ({res['default']['backend']}, {res['default']['sampler']} K={res['default']['steps']}): "
              f"{res['default']['per_grain_s']:.5f} s/grain; ratio {res['ratio']:.0f}x"]

@@ -14,11 +14,11 @@ def test_bench_sampling_measures_both_methods_and_a_curve(tiny_model_dir, grain_
     shutil.copytree(tiny_model_dir, model_dir)
     res = runner.invoke(app, ["bench", "sampling", "--model", str(model_dir), "--reference", str(grain_folder),
                               "--n", "8", "--ks", "4,2", "--samplers", "ddim,respaced", "--timing-steps", "1",
-                              "--write-card", "--json"])
+                              "--batch", "8", "--write-card", "--json"])
     assert res.exit_code == 0, res.output
     doc = json.loads(res.stdout)
-    assert doc["paper"]["steps"] == 1000 and doc["paper"]["batch_size"] == 128 and doc["paper"]["per_step_s"] > 0
-    assert doc["paper"]["per_grain_s"] == doc["paper"]["per_step_s"] * 1000 / 128
+    assert doc["paper"]["steps"] == 1000 and doc["paper"]["batch_size"] == doc["default"]["batch_size"] == 8
+    assert doc["paper"]["per_step_s"] > 0 and doc["paper"]["per_grain_s"] == doc["paper"]["per_step_s"] * 1000 / 8
     assert doc["ratio"] == doc["paper"]["per_grain_s"] / doc["default"]["per_grain_s"]
     assert [(r["sampler"], r["steps"]) for r in doc["curve"]] == [("ddim", 4), ("ddim", 2), ("respaced", 4), ("respaced", 2)]
     chosen = doc["suggested"]

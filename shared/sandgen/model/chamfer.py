@@ -8,17 +8,23 @@ import torch
 def pairwise_sq_dist(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     """Squared Euclidean distances between every point of a and every point of b.
 
+    One batched product of augmented points, [a, |a|^2, 1] . [-2b, 1, |b|^2], so that the (B, n, m)
+    result is the only large tensor made. Rounding can leave entries slightly below zero: clamp what
+    you read from it.
+
     Parameters
     ----------
     a : (B, n, 3); b : (B, m, 3).
 
     Returns
     -------
-    (B, n, m) tensor, clamped at zero.
+    (B, n, m) tensor.
     """
     aa = (a * a).sum(-1, keepdim=True)
-    bb = (b * b).sum(-1).unsqueeze(1)
-    return (aa + bb - 2.0 * a @ b.transpose(1, 2)).clamp_min(0.0)
+    bb = (b * b).sum(-1, keepdim=True)
+    left = torch.cat([a, aa, torch.ones_like(aa)], -1)
+    right = torch.cat([-2.0 * b, torch.ones_like(bb), bb], -1)
+    return left @ right.transpose(1, 2)
 
 
 def chamfer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
@@ -32,8 +38,8 @@ def chamfer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     -------
     (B,) tensor in that unit squared.
     """
-    d = pairwise_sq_dist(a, b)
-    return d.min(dim=2).values.mean(dim=1) + d.min(dim=1).values.mean(dim=1)
+    d = pairwise_sq_dist(a, b)  # clamping the minima equals taking the minima of the clamped distances
+    return d.min(dim=2).values.clamp_min(0.0).mean(dim=1) + d.min(dim=1).values.clamp_min(0.0).mean(dim=1)
 
 
 def chamfer_matrix(a: torch.Tensor, b: torch.Tensor, block: int = 64) -> torch.Tensor:
