@@ -2,7 +2,7 @@
 and the statistics and is the model of the orders; the model page shows a report card; every card of
 the grid shows its grain's picture, also when reads need a key.
 
-Screenshots go to out/web/ (model.png, pictures.png).
+Screenshots go to out/web/ (selector.png, model.png, pictures.png).
 """
 
 from __future__ import annotations
@@ -129,6 +129,10 @@ def test_the_model_selector_filters_the_grid_and_the_statistics(models_site, pag
         if model == F50:
             stats = httpx.get(models_site.url + "/stats", params={"model": F50}, timeout=30).json()
             assert f"D10 {stats['size']['D10']:.4f}" in p.inner_text("#stats")
+            pictures_loaded(p)
+            wait_js(p, "n => Number(document.querySelector('#ternary').dataset.points) === n", len(expected))
+            SHOTS.mkdir(parents=True, exist_ok=True)
+            p.screenshot(path=str(SHOTS / "selector.png"))
     # the header links the report card of the selected model (of the default one with all models)
     assert p.get_attribute("#model-link", "href") == f"#/model/{TINY}"
     p.select_option("#model-select", F50)
