@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -25,13 +26,24 @@ def _scan_folder(grain_folder: Path, out: Path, count: int, scale: float = 1000.
     return out
 
 
-def test_fit_takes_meshes_to_a_model_with_its_report_card(grain_folder, tmp_path):
-    src = _scan_folder(grain_folder, tmp_path / "scans", 30)
-    model = tmp_path / "model"
-    result = CliRunner().invoke(app, ["fit", str(src), "--out", str(model), "--unit", "um", "--preset", "tiny",
-                                      "--seeds", "11,12,13", "--report-n", "20", "--json"])
+FIT_ARGS = dict(unit="um", preset="tiny", seeds=(11, 12, 13), report_n=20)
+
+
+@pytest.fixture(scope="module")
+def fitted(grain_folder, tmp_path_factory):
+    """(scan folder, model directory, the command's JSON) of one `sandgen fit` on 30 scans and a broken file."""
+    tmp = tmp_path_factory.mktemp("fit")
+    src = _scan_folder(grain_folder, tmp / "scans", 30)
+    model = tmp / "model"
+    result = CliRunner().invoke(app, ["fit", str(src), "--out", str(model), "--unit", FIT_ARGS["unit"],
+                                      "--preset", FIT_ARGS["preset"], "--seeds", "11,12,13",
+                                      "--report-n", str(FIT_ARGS["report_n"]), "--json"])
     assert result.exit_code == 0, result.output
-    state = json.loads(result.stdout)
+    return src, model, json.loads(result.stdout)
+
+
+def test_fit_takes_meshes_to_a_model_with_its_report_card(fitted, tmp_path):
+    src, model, state = fitted
     assert list(state["done"]) == ["import", "autoencoder", "denoiser", "export", "report"]
     imported = state["done"]["import"]
     assert imported["grains"] == 30 and imported["skipped"] == 1 and "broken.stl" in imported["errors"][0]["file"]
@@ -54,20 +66,21 @@ def test_fit_takes_meshes_to_a_model_with_its_report_card(grain_folder, tmp_path
     assert len(read_grain_folder(out).names) == 4
 
 
-def test_a_second_run_resumes_at_the_unfinished_step(grain_folder, tmp_path):
-    src = _scan_folder(grain_folder, tmp_path / "scans", 24)
+def test_a_second_run_resumes_at_the_unfinished_step(fitted, tmp_path):
+    src, fitted_model, first = fitted
     model = tmp_path / "model"
-    first = fit(src, model, unit="um", preset="tiny", seeds=(5,), report_n=12, progress=False)
+    shutil.copytree(fitted_model, model)
     state = json.loads((model / "fit.json").read_text())
     del state["done"]["report"]  # as if the fit had stopped during its report
     (model / "fit.json").write_text(json.dumps(state))
     (model / "report.json").unlink()
     weights = (model / "denoiser.pt").read_bytes()
-    second = fit(src, model, unit="um", preset="tiny", seeds=(5,), report_n=12, progress=False)
+    second = fit(src, model, progress=False, **FIT_ARGS)
     assert (model / "report.json").is_file() and (model / "denoiser.pt").read_bytes() == weights
     assert second["wall_s"]["denoiser"] == first["wall_s"]["denoiser"]
+    assert list(second["done"]) == list(first["done"])
     with pytest.raises(FitError, match="other settings"):
-        fit(src, model, unit="mm", preset="tiny", seeds=(5,), report_n=12, progress=False)
+        fit(src, model, progress=False, **{**FIT_ARGS, "unit": "mm"})
 
 
 def test_too_few_grains_are_refused_with_the_count(grain_folder, tmp_path):

@@ -42,19 +42,22 @@ def size_stats(D, d_range: tuple[float, float] | None = None) -> dict:
     dict with D10 D30 D60 Cu Cc mean median std min max (mm, Cu and Cc dimensionless).
     """
     d = _finite(D, "D")
-    out = gradation(*np.percentile(d, [10, 30, 60])) | {
-        "mean": float(d.mean()),
-        "median": float(np.median(d)),
-        "std": float(d.std()),
-        "min": float(d.min()),
-        "max": float(d.max()),
-    }
+    out = {k: float(v[0]) for k, v in size_rows(d[None, :]).items()}
     if d_range is not None:
         lo, hi = d_range
         n_out = int(np.count_nonzero((d < lo) | (d > hi)))
         out["out_of_range"] = n_out
         out["out_of_range_pct"] = 100.0 * n_out / d.size
     return out
+
+
+def size_rows(d: np.ndarray) -> dict:
+    """size_stats of every row of d (sets, n), at once: {statistic: (sets,)} for SIZE_KEYS."""
+    d = np.asarray(d, dtype=np.float64)
+    d10, d30, d60 = np.percentile(d, [10, 30, 60], axis=1)
+    return {"D10": d10, "D30": d30, "D60": d60, "Cu": d60 / d10, "Cc": d30 * d30 / (d10 * d60),
+            "mean": d.mean(axis=1), "median": np.median(d, axis=1), "std": d.std(axis=1),
+            "min": d.min(axis=1), "max": d.max(axis=1)}
 
 
 def shape_stats(C, F, E) -> dict:

@@ -16,13 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sandgen.geometry.stats import SIZE_KEYS, size_stats
-
-
-def _size_table(d: np.ndarray) -> dict:
-    """stats.size_stats of each row of d (draws, n): {statistic: (draws,)}."""
-    rows = [size_stats(row) for row in d]
-    return {k: np.array([r[k] for r in rows]) for k in SIZE_KEYS}
+from sandgen.geometry.stats import SIZE_KEYS, size_rows
 
 
 def _smoothed_draws(log_d: np.ndarray, shape: tuple[int, int], rng: np.random.Generator) -> np.ndarray:
@@ -50,10 +44,10 @@ def _draw_tables(d: np.ndarray, n_generated: int, size_law, draws: int, rng: np.
         lo, hi = ref_sets.min(axis=1, keepdims=True), ref_sets.max(axis=1, keepdims=True)
         out_parts.append(((gen_sets < lo) | (gen_sets > hi)).sum(axis=1))
         if size_law is None:
-            ref_parts.append(_size_table(ref_sets))
-        gen_parts.append(_size_table(gen_sets))
+            ref_parts.append(size_rows(ref_sets))
+        gen_parts.append(size_rows(gen_sets))
     join = lambda parts: {key: np.concatenate([p[key] for p in parts]) for key in SIZE_KEYS}  # noqa: E731
-    ref_table = _size_table(d[None, :]) if size_law is not None else join(ref_parts)  # the reference itself
+    ref_table = size_rows(d[None, :]) if size_law is not None else join(ref_parts)  # the reference itself
     return ref_table, join(gen_parts), np.concatenate(out_parts)
 
 

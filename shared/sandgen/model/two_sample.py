@@ -141,16 +141,21 @@ def feature_matrix(meshes, progress: bool = False, desc: str = "features") -> np
 
 
 def _cv_accuracy(x: np.ndarray, y: np.ndarray, folds: int, seed: int) -> tuple[float, np.ndarray]:
-    """Held-out accuracy of the classifier over stratified folds, and its held-out probabilities."""
+    """Held-out accuracy of the classifier over stratified folds, and its held-out probabilities.
+
+    The trees are grown on one thread: at these sizes OpenMP's threads cost more than they share (several
+    times slower on a busy machine), and the result does not depend on the thread count."""
     from sklearn.ensemble import HistGradientBoostingClassifier
     from sklearn.model_selection import StratifiedKFold
+    from threadpoolctl import threadpool_limits
 
     prob = np.empty(len(y))
-    for train, test in StratifiedKFold(folds, shuffle=True, random_state=seed).split(x, y):
-        clf = HistGradientBoostingClassifier(max_iter=150, learning_rate=0.1, max_leaf_nodes=15,
-                                             l2_regularization=1.0, random_state=seed)
-        clf.fit(x[train], y[train])
-        prob[test] = clf.predict_proba(x[test])[:, 1]
+    with threadpool_limits(1):
+        for train, test in StratifiedKFold(folds, shuffle=True, random_state=seed).split(x, y):
+            clf = HistGradientBoostingClassifier(max_iter=150, learning_rate=0.1, max_leaf_nodes=15,
+                                                 l2_regularization=1.0, random_state=seed)
+            clf.fit(x[train], y[train])
+            prob[test] = clf.predict_proba(x[test])[:, 1]
     return float(((prob > 0.5) == (y == 1)).mean()), prob
 
 
