@@ -56,33 +56,37 @@ def surface_points(vertices: np.ndarray, faces: np.ndarray, spacing: float) -> n
 
 def inside_mask(vertices: np.ndarray, faces: np.ndarray, origin: np.ndarray, pitch: float,
                 shape: tuple[int, int, int]) -> np.ndarray:
-    """Voxel centres inside the closed mesh (scanline parity along z), bool array of `shape`."""
+    """Voxel centres inside the closed mesh (scanline parity along z), bool array of `shape`.
+
+    Every triangle is paired with the columns inside its (x, y) bounding box, all triangles at once;
+    each column it covers toggles the parity at the height where it crosses the column."""
     nx, ny, nz = shape
-    toggles = np.zeros((nx, ny, nz + 1), dtype=np.int32)
     tri = vertices[faces]  # (m, 3, 3)
-    for t in tri:
-        (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = t
-        i_lo = max(0, math.ceil((min(x0, x1, x2) - origin[0]) / pitch))
-        i_hi = min(nx - 1, math.floor((max(x0, x1, x2) - origin[0]) / pitch))
-        j_lo = max(0, math.ceil((min(y0, y1, y2) - origin[1]) / pitch))
-        j_hi = min(ny - 1, math.floor((max(y0, y1, y2) - origin[1]) / pitch))
-        if i_lo > i_hi or j_lo > j_hi:
-            continue
-        det = (y1 - y2) * (x0 - x2) + (x2 - x1) * (y0 - y2)
-        if abs(det) < 1e-300:
-            continue  # a vertical triangle: the lines graze it
-        ii, jj = np.meshgrid(np.arange(i_lo, i_hi + 1), np.arange(j_lo, j_hi + 1), indexing="ij")
-        px = origin[0] + pitch * ii
-        py = origin[1] + pitch * jj
-        l0 = ((y1 - y2) * (px - x2) + (x2 - x1) * (py - y2)) / det
-        l1 = ((y2 - y0) * (px - x2) + (x0 - x2) * (py - y2)) / det
-        l2 = 1.0 - l0 - l1
-        hit = (l0 >= 0) & (l1 >= 0) & (l2 >= 0)
-        if not hit.any():
-            continue
-        z = l0[hit] * z0 + l1[hit] * z1 + l2[hit] * z2
-        k = np.clip(np.ceil((z - origin[2]) / pitch).astype(np.int64), 0, nz)
-        np.add.at(toggles, (ii[hit], jj[hit], k), 1)
+    (x0, x1, x2), (y0, y1, y2), (z0, z1, z2) = (tri[:, :, a].T for a in range(3))
+    xs, ys = tri[:, :, 0], tri[:, :, 1]
+    i_lo = np.maximum(0, np.ceil((xs.min(1) - origin[0]) / pitch)).astype(np.int64)
+    i_hi = np.minimum(nx - 1, np.floor((xs.max(1) - origin[0]) / pitch)).astype(np.int64)
+    j_lo = np.maximum(0, np.ceil((ys.min(1) - origin[1]) / pitch)).astype(np.int64)
+    j_hi = np.minimum(ny - 1, np.floor((ys.max(1) - origin[1]) / pitch)).astype(np.int64)
+    det = (y1 - y2) * (x0 - x2) + (x2 - x1) * (y0 - y2)
+    ni, nj = i_hi - i_lo + 1, j_hi - j_lo + 1
+    # a vertical triangle (det 0) is grazed by the lines, not crossed
+    counts = np.where((ni > 0) & (nj > 0) & (np.abs(det) >= 1e-300), ni * nj, 0)
+    t = np.repeat(np.arange(len(tri)), counts)
+    local = np.arange(t.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    ii = i_lo[t] + local // nj[t]
+    jj = j_lo[t] + local % nj[t]
+    px = origin[0] + pitch * ii
+    py = origin[1] + pitch * jj
+    x2t, y2t, dt = x2[t], y2[t], det[t]
+    l0 = ((y1[t] - y2t) * (px - x2t) + (x2t - x1[t]) * (py - y2t)) / dt
+    l1 = ((y2t - y0[t]) * (px - x2t) + (x0[t] - x2t) * (py - y2t)) / dt
+    l2 = 1.0 - l0 - l1
+    hit = (l0 >= 0) & (l1 >= 0) & (l2 >= 0)
+    t, ii, jj = t[hit], ii[hit], jj[hit]
+    z = l0[hit] * z0[t] + l1[hit] * z1[t] + l2[hit] * z2[t]
+    k = np.clip(np.ceil((z - origin[2]) / pitch).astype(np.int64), 0, nz)
+    toggles = np.bincount((ii * ny + jj) * (nz + 1) + k, minlength=nx * ny * (nz + 1)).reshape(nx, ny, nz + 1)
     return (np.cumsum(toggles, axis=2)[:, :, :nz] % 2).astype(bool)
 
 
