@@ -113,8 +113,8 @@ def remove_cmd(
         fail(str(exc))
     summary = registry.summary(name)
     if summary["default"] and not force:
-        fail(f"{name} is the default model (SANDGEN_MODEL_DIR, or the first in the folder): give --force to remove "
-             "it anyway")
+        fail(f"{name} is the default model (SANDGEN_MODEL_DIR): give --force to remove it anyway (the service then "
+             "has no default model until SANDGEN_MODEL_DIR names one)")
     if path.parent.resolve() != settings.models_dir.resolve():
         fail(f"{path} lies outside the models folder {settings.models_dir}: it is the default model "
              "(SANDGEN_MODEL_DIR), not one to remove from the folder")

@@ -128,14 +128,17 @@ def test_an_assembly_generates_the_grains_it_lacks_with_its_model(client, regist
 
 def test_registry_resolves_the_default_and_refuses_names_outside_the_folder(models_folder):
     folder, _ = models_folder
-    registry = ModelRegistry(folder, folder / "missing")  # SANDGEN_MODEL_DIR not a model: the first one
-    assert registry.default_name() == ALPHA and registry.resolve(None) == folder / ALPHA
+    registry = ModelRegistry(folder, folder / "missing")  # SANDGEN_MODEL_DIR not a model: no default
+    assert registry.default_name() is None and registry.listing()["default"] is None
+    with pytest.raises(ValueError, match="no default model: name one of alpha, beta"):
+        registry.resolve(None)
+    assert registry.resolve(ALPHA) == folder / ALPHA
     registry = ModelRegistry(folder, folder / BETA)
     assert registry.default_name() == BETA
     for name in ("", ".", "..", "../beta", f"{folder}/beta", "not-a-model"):
         with pytest.raises(ValueError, match="unknown model"):
             registry.resolve(name)
-    with pytest.raises(ValueError, match="no model at"):
+    with pytest.raises(ValueError, match="no model at .* none is in"):
         ModelRegistry(folder / "not-a-model", folder / "missing").resolve(None)
 
 

@@ -93,7 +93,8 @@ def test_cli_refuses_what_it_must(cli_env, tiny_model_dir, tmp_path):
     assert (folder / ALPHA).is_dir()
     _run("remove", ALPHA, "--force")
     assert not (folder / ALPHA).exists()
-    assert json.loads(_run("list", "--json").output)["default"] == BETA  # the first one left
+    listing = json.loads(_run("list", "--json").output)
+    assert listing["default"] is None and [m["name"] for m in listing["models"]] == [BETA]  # no other one
 
 
 def test_bench_model_memory_measures_each_loaded_model(cli_env, tiny_model_dir):

@@ -2,7 +2,8 @@
 
 A model is a sub-folder of the models folder (SANDGEN_MODELS_DIR) that holds a card (model.json); its
 name is the folder's name. The default model is SANDGEN_MODEL_DIR's when that is a model (even when it
-lies outside the models folder, and over a sub-folder of the same name), else the first by name. A
+lies outside the models folder, and over a sub-folder of the same name); when it is not, there is no
+default model (a request must name one, and one that names none is told so), never another model. A
 model made by `sandgen fit` also holds fit.json and its report card (report.json, report.md, plots/).
 
 Reading the registry reads cards and report files only: no runtime, no torch, no onnxruntime.
@@ -87,12 +88,9 @@ class ModelRegistry:
         return list(self.models())
 
     def default_name(self) -> str | None:
-        """SANDGEN_MODEL_DIR's name when it is a model, else the first model by name, else None."""
+        """SANDGEN_MODEL_DIR's name when it is a model, else None."""
         default = self._default_entry()
-        if default is not None:
-            return default[0]
-        names = self.names()
-        return names[0] if names else None
+        return default[0] if default is not None else None
 
     def resolve(self, name: str | None) -> Path:
         """The directory of model `name` (None: the default model).
@@ -106,8 +104,9 @@ class ModelRegistry:
         if name is None:
             default = self.default_name()
             if default is None:
-                raise UnknownModel(f"no model at {self.default_dir} and none in {self.models_dir} "
-                                   "(set SANDGEN_MODEL_DIR or SANDGEN_MODELS_DIR)", known)
+                served = f"name one of {', '.join(known)}" if known else f"none is in {self.models_dir}"
+                raise UnknownModel(f"no model at {self.default_dir} (set SANDGEN_MODEL_DIR), so there is no "
+                                   f"default model: {served}", known)
             return models[default]
         if name not in models:
             served = f"the served models are {', '.join(known)}" if known else "no model is served"
