@@ -209,8 +209,9 @@ export function applyFilter() {
   state.filter = { ...filledFields($("filter-form")), ...modelParams() };
   state.cursors = [null];
   state.page = 0;
-  ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));
-  return loadAll();
+  const loaded = loadAll();  // the grid's request goes out first; the region is drawn while it is away
+  if (ternary) ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));
+  return loaded;
 }
 
 // The grid first (it is what people wait for), then the statistics and the sample of the charts.
@@ -227,10 +228,12 @@ export function refresh() {
 
 export function initBrowse() {
   const form = $("filter-form");
+  const loaded = applyFilter();  // the first grid's request before the charts are built
   ternary = createTernary($("ternary"), (region) => {
     for (const name of CFE_FIELDS) form.elements[name].value = region[name];
     applyFilter();
   });
+  ternary.showRegion(Object.fromEntries(CFE_FIELDS.map((k) => [k, state.filter[k]])));
   form.addEventListener("submit", (event) => {
     event.preventDefault();
     applyFilter();
@@ -247,5 +250,5 @@ export function initBrowse() {
     state.page = Math.max(0, state.page - 1);
     loadGrid();
   });
-  return applyFilter();
+  return loaded;
 }

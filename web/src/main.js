@@ -29,13 +29,13 @@ function start() {
     applyFilter();
     loadModels();
   });
+  initBrowse();  // first: the first grid's request goes out before anything else is set up
   initGrain();
   initAssembly();
   initOrders();
   initModels(applyFilter);  // a model picked in the selector filters the grid and the statistics
   window.addEventListener("hashchange", route);
   route();
-  initBrowse();
   firstGridDone.then(loadModels);  // the selector's models after the first grid, which does not wait for them
 }
 
