@@ -191,7 +191,6 @@ def _plans(settings: Settings, params: dict) -> dict[str, list[str]]:
         "GET /stats count up to the exact limit": queries.count_upto(flt, queries.EXACT_LIMIT + 1),
         "GET /stats bucket-0 probe": queries.probe_statement(flt),
         "GET /stats exact table": queries.exact_statement(flt, queries.EXACT_LIMIT),
-        "GET /stats exact descriptors": queries.measures_statement(flt, limit=queries.EXACT_LIMIT),
         "GET /stats sample (16 buckets)": queries.measures_statement(flt, buckets=16),
         "GET /stats min and max": queries.where(select(func.min(Grain.d), func.max(Grain.d)), flt),
     }

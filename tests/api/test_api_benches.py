@@ -25,7 +25,7 @@ def test_bench_catalog_rows_loads_two_models_and_times_every_query():
     assert all(v["requests"] == 4 for v in out["latency"].values())
     assert all(sum(m.values()) == 4 for m in out["stats_methods"].values())
     assert any("Index" in line for line in out["plans"]["GET /grains first page (largest box)"])
-    assert "GET /stats exact descriptors (largest box, model=bench-a)" in out["plans"]
+    assert "GET /stats exact table (largest box, model=bench-a)" in out["plans"]
 
 
 def test_bench_pipeline_runs_grains_end_to_end_in_service_mode():

@@ -112,7 +112,8 @@ def _statements(settings, flt) -> list[str]:
 
 def test_a_set_just_over_the_limit_is_sampled_without_an_exact_attempt(loaded):
     """Bucket 0 of a set a little over EXACT_LIMIT holds about 10 grains, too few to rule out the exact
-    answer: a count that stops at EXACT_LIMIT + 1 decides, and the exact aggregate never runs."""
+    answer: a count that stops at EXACT_LIMIT + 1 decides, and the exact aggregate never runs. A set
+    just under the limit gets its whole exact answer, descriptor table included, from one statement."""
     settings, rows = loaded
     d = np.sort(rows[:, 0])
     over = GrainFilter(d_min=float(d[2000]), d_max=float(d[2000 + queries.EXACT_LIMIT + 500]))
@@ -123,7 +124,9 @@ def test_a_set_just_over_the_limit_is_sampled_without_an_exact_attempt(loaded):
     within = GrainFilter(d_min=float(d[2000]), d_max=float(d[2000 + queries.EXACT_LIMIT - 500]))
     got, seen = _statements(settings, within)
     assert got["method"] == "exact" and got["count"] == queries.EXACT_LIMIT - 499
-    assert any("percentile_cont" in sql for sql in seen)
+    exact = [sql for sql in seen if "percentile_cont" in sql]
+    assert len(exact) == 1 and not any("string_agg" in sql for sql in seen)  # one statement; no row leaves it
+    assert got["descriptors"]["undefined"] == 0 and 0 < got["descriptors"]["convexity_median"] < 1
 
 
 @pytest.mark.parametrize("model", [None, "sand-m"])
@@ -136,7 +139,6 @@ def test_stats_read_the_covering_indexes_alone(loaded, model):
     d = np.sort(rows[:, 0])
     flt = GrainFilter(d_min=float(d[5000]), d_max=float(d[9000]), c_min=0.2, model=model)
     statements = {"sample": queries.packed_statement(queries.measures_statement(flt, buckets=64)),
-                  "descriptors": queries.packed_statement(queries.measures_statement(flt, limit=queries.EXACT_LIMIT)),
                   "exact": queries.exact_statement(flt, queries.EXACT_LIMIT),
                   "count": queries.count_upto(flt, queries.EXACT_LIMIT + 1), "probe": queries.probe_statement(flt)}
     with session_scope(settings) as s:

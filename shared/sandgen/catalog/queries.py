@@ -313,23 +313,58 @@ def _exact(m: dict[str, np.ndarray]) -> dict:
 
 def exact_statement(flt: GrainFilter, limit: int) -> Select:
     """PostgreSQL select of count, D10 D30 D60 median, mean, std, min, max of D, then mean, median,
-    std of C, F and E, over at most limit + 1 matching grains."""
+    std of C, F and E, then the descriptor table (descriptor_columns), over at most limit + 1 matching
+    grains: every figure of an exact answer in one statement, no row leaving the database."""
     from sqlalchemy.dialects.postgresql import array
 
-    m = where(select(Grain.d, Grain.c, Grain.f, Grain.e), flt).limit(limit + 1).subquery()
+    m = where(select(Grain.d, Grain.c, Grain.f, Grain.e, *(getattr(Grain, k) for k in DESCRIPTOR_KEYS)),
+              flt).limit(limit + 1).subquery()
     d_parts = func.percentile_cont(array([0.1, 0.3, 0.6, 0.5])).within_group(m.c.d)
     cols = [func.count(), d_parts, func.avg(m.c.d), func.stddev_pop(m.c.d), func.min(m.c.d), func.max(m.c.d)]
     for axis in "cfe":
         col = m.c[axis]
         cols += [func.avg(col), func.percentile_cont(0.5).within_group(col), func.stddev_pop(col)]
-    return select(*cols)
+    return select(*cols, *descriptor_columns(m))
+
+
+def descriptor_columns(m) -> list:
+    """The descriptor table's aggregates over the rows of subquery m, as descriptor_table computes it:
+    over the grains whose convexity is measured, per descriptor its median, mean and population std
+    of the values that are numbers, and the count of those that are not; first the count of measured
+    grains (0: no table)."""
+    from sqlalchemy import and_, literal_column, not_
+
+    nan = literal_column("'NaN'::float8")
+    measured = and_(m.c.convexity.isnot(None), m.c.convexity != nan)
+    cols = [func.count().filter(measured)]
+    for k in DESCRIPTOR_KEYS:
+        col = m.c[k]
+        ok = and_(measured, col.isnot(None), col != nan)
+        cols += [func.percentile_cont(0.5).within_group(col).filter(ok), func.avg(col).filter(ok),
+                 func.stddev_pop(col).filter(ok), func.count().filter(and_(measured, not_(ok)))]
+    return cols
+
+
+def _descriptor_row(values) -> dict | None:
+    """descriptor_columns' values as descriptor_table's dict (None when no grain is measured)."""
+    if not values[0]:
+        return None
+    out, undefined = {}, 0
+    for i, k in enumerate(DESCRIPTOR_KEYS):
+        median, mean, std, bad = values[1 + 4 * i:5 + 4 * i]
+        undefined += int(bad)
+        out |= {f"{k}_median": _number(median), f"{k}_mean": _number(mean), f"{k}_std": _number(std)}
+    return out | {"undefined": undefined}
+
+
+def _number(value) -> float | None:
+    return None if value is None else float(value)
 
 
 def _exact_stats(session: Session, flt: GrainFilter) -> dict:
-    """The exact table of a filter that matches at most EXACT_LIMIT grains. On PostgreSQL the size and
-    shape table is computed by the database (percentile_cont is numpy's linear percentile, stddev_pop
-    its population std) and the descriptor table here from the matching rows' descriptors; elsewhere
-    both from the matching rows."""
+    """The exact table of a filter that matches at most EXACT_LIMIT grains. On PostgreSQL the database
+    computes it, in one statement (exact_statement: percentile_cont is numpy's linear percentile,
+    stddev_pop its population std); elsewhere it is computed here from the matching rows."""
     from sandgen.geometry.stats import gradation
 
     if session.connection().dialect.name != "postgresql":
@@ -345,8 +380,7 @@ def _exact_stats(session: Session, flt: GrainFilter) -> dict:
     for k, axis in enumerate("CFE"):
         mean, med, std = row[6 + 3 * k:9 + 3 * k]
         shape |= {f"{axis}_mean": float(mean), f"{axis}_median": float(med), f"{axis}_std": float(std)}
-    descriptors = descriptor_table(measures(session, flt, limit=EXACT_LIMIT))
-    return {"count": n, "size": size, "shape": shape, "descriptors": descriptors, "method": "exact"}
+    return {"count": n, "size": size, "shape": shape, "descriptors": _descriptor_row(row[15:]), "method": "exact"}
 
 
 def count_upto(flt: GrainFilter, limit: int) -> Select:
