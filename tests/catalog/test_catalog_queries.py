@@ -191,3 +191,17 @@ def test_malformed_cursor_is_rejected(seeded):
     with session_scope(settings) as s, pytest.raises(FilterError) as err:
         queries.list_grains(s, GrainFilter(), cursor="not-a-cursor")
     assert err.value.field == "cursor"
+
+
+@pytest.mark.parametrize("dialect", ["postgresql", "sqlite"])
+def test_a_sample_of_many_buckets_binds_no_parameter_per_bucket(dialect):
+    """The bucket numbers of a sample are written into its statement: a sample of 1,000 buckets binds
+    only the filter's values (hundreds of bound parameters cost the driver more than the scan)."""
+    from sqlalchemy.dialects import postgresql, sqlite
+
+    dialects = {"postgresql": postgresql.psycopg.dialect(), "sqlite": sqlite.dialect()}
+    flt = GrainFilter(d_min=0.1, d_max=0.3, c_min=0.2, model="m")
+    compiled = queries.measures_statement(flt, buckets=1000).compile(
+        dialect=dialects[dialect], compile_kwargs={"render_postcompile": True})
+    assert len(compiled.params) == 4  # d_min, d_max, c_min, model
+    assert "999)" in str(compiled) and "IN (0, 1, 2" in str(compiled)

@@ -8,7 +8,7 @@ import re
 from dataclasses import dataclass, fields
 
 import numpy as np
-from sqlalchemy import Float, Select, String, func, literal, select, tuple_
+from sqlalchemy import Float, Select, String, bindparam, func, literal, select, tuple_
 from sqlalchemy.orm import Session
 
 from sandgen.catalog.models import SAMPLE_BUCKETS, Grain, is_row_id
@@ -288,8 +288,11 @@ def measures_statement(flt: GrainFilter, buckets: int | None = None, limit: int 
     cols = [Grain.d, Grain.c, Grain.f, Grain.e, *(getattr(Grain, k) for k in DESCRIPTOR_KEYS)]
     stmt = where(select(*cols), flt)
     if buckets is not None:
-        # One index descent per bucket on (sample_bucket, d): each reads only its bucket's D range.
-        stmt = stmt.where(Grain.sample_bucket.in_(list(range(buckets))))
+        # One index descent per bucket on (sample_bucket, d): each reads only its bucket's D range. The
+        # bucket numbers are written into the statement, not bound one parameter each: hundreds of bound
+        # parameters cost the driver more than the scan (10 ms at 1,000 buckets).
+        stmt = stmt.where(Grain.sample_bucket.in_(
+            bindparam("sample_buckets", list(range(buckets)), expanding=True, literal_execute=True)))
     if limit is not None:
         stmt = stmt.limit(limit)
     return stmt
