@@ -7,6 +7,7 @@ services.api.deps (settings, session, dispatcher) so tests and extensions can ov
 
 from __future__ import annotations
 
+import gc
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
@@ -46,6 +47,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
                 worker = EmbeddedWorker(settings).start()
                 app.state.dispatcher.worker = worker
+        # What startup made (modules, the app, the engine) lives as long as the process: out of the
+        # collector's generations it costs the first requests no full collection.
+        gc.collect()
+        gc.freeze()
         try:
             yield
         finally:
