@@ -150,3 +150,23 @@ def test_fit_record_name_is_the_trainers():
     assert registry.FIT_RECORD == FIT_STATE
     assert (registry.REPORT_JSON, registry.REPORT_MD, registry.PLOTS) == (report_card.REPORT_JSON, report_card.REPORT_MD,
                                                                           report_card.PLOTS)
+
+
+def test_with_keyed_reads_the_models_need_a_read_key_and_no_shared_cache_keeps_a_plot(registry_settings):
+    from sandgen.catalog.db import session_scope as scope
+    from sandgen.security.keystore import create_key
+
+    settings = registry_settings.model_copy(update={"sandgen_require_keys": True, "sandgen_keys_for_reads": True})
+    with scope(settings) as s:
+        _, token = create_key(s, "reader", ["read"])
+    with TestClient(create_app(settings)) as keyed:
+        for url in ("/models", f"/models/{ALPHA}", f"/models/{ALPHA}/plots/gradation.png"):
+            assert keyed.get(url).status_code == 401, url
+        r = keyed.get(f"/models/{ALPHA}/plots/gradation.png", headers={"X-API-Key": token})
+        assert r.status_code == 200 and r.headers["cache-control"].startswith("private")
+        assert [m["name"] for m in keyed.get("/models", headers={"X-API-Key": token}).json()["models"]] == [ALPHA, BETA]
+
+
+def test_without_keyed_reads_a_plot_may_be_cached_by_anyone(client):
+    r = client.get(f"/models/{ALPHA}/plots/gradation.png")
+    assert r.status_code == 200 and r.headers["cache-control"] == "public, max-age=300"

@@ -9,6 +9,7 @@ from fastapi.responses import FileResponse, JSONResponse
 from pydantic import AfterValidator, BaseModel, Field
 
 from sandgen.model.registry import ModelRegistry, UnknownModel
+from sandgen.security import policy
 from services.api.deps import SettingsDep, unknown_model
 from services.api.schemas import printable
 
@@ -118,4 +119,5 @@ def get_model_plot(name: ModelName, file: PlotFile, settings: SettingsDep):
         raise unknown_model(exc, "path", "name") from None
     if path is None:
         return JSONResponse({"detail": "this model has no such plot"}, status_code=404)
-    return FileResponse(path, media_type="image/png", headers={"Cache-Control": "public, max-age=300"})
+    scope = "private" if policy.reads_keyed(settings) else "public"  # no shared cache keeps a keyed read
+    return FileResponse(path, media_type="image/png", headers={"Cache-Control": f"{scope}, max-age=300"})
