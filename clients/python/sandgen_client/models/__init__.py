@@ -9,6 +9,7 @@ from .assembly_request_exports_item import AssemblyRequestExportsItem
 from .assembly_request_format import AssemblyRequestFormat
 from .assembly_request_source import AssemblyRequestSource
 from .batch_counts import BatchCounts
+from .c2_st_figure import C2StFigure
 from .container_spec import ContainerSpec
 from .descriptor_stats import DescriptorStats
 from .generate_request import GenerateRequest
@@ -17,18 +18,27 @@ from .generate_request_sampler_type_0 import GenerateRequestSamplerType0
 from .get_grain_mesh_format import GetGrainMeshFormat
 from .grain_out import GrainOut
 from .grain_page import GrainPage
+from .headline import Headline
 from .health import Health
 from .http_validation_error import HTTPValidationError
 from .job_out import JobOut
 from .job_out_params import JobOutParams
 from .job_out_status import JobOutStatus
+from .ks_figure import KsFigure
 from .list_grains_format import ListGrainsFormat
 from .list_grains_order import ListGrainsOrder
 from .message import Message
+from .model_detail import ModelDetail
+from .model_detail_card import ModelDetailCard
+from .model_detail_plots import ModelDetailPlots
+from .model_detail_report_type_0 import ModelDetailReportType0
+from .model_list import ModelList
+from .model_summary import ModelSummary
 from .ready import Ready
 from .ready_checks import ReadyChecks
 from .ready_mode import ReadyMode
 from .ready_status import ReadyStatus
+from .seed_result import SeedResult
 from .shape_range import ShapeRange
 from .shape_stats import ShapeStats
 from .size_range import SizeRange
@@ -51,6 +61,7 @@ __all__ = (
     "AssemblyRequestFormat",
     "AssemblyRequestSource",
     "BatchCounts",
+    "C2StFigure",
     "ContainerSpec",
     "DescriptorStats",
     "GenerateRequest",
@@ -59,18 +70,27 @@ __all__ = (
     "GetGrainMeshFormat",
     "GrainOut",
     "GrainPage",
+    "Headline",
     "Health",
     "HTTPValidationError",
     "JobOut",
     "JobOutParams",
     "JobOutStatus",
+    "KsFigure",
     "ListGrainsFormat",
     "ListGrainsOrder",
     "Message",
+    "ModelDetail",
+    "ModelDetailCard",
+    "ModelDetailPlots",
+    "ModelDetailReportType0",
+    "ModelList",
+    "ModelSummary",
     "Ready",
     "ReadyChecks",
     "ReadyMode",
     "ReadyStatus",
+    "SeedResult",
     "ShapeRange",
     "ShapeStats",
     "SizeRange",

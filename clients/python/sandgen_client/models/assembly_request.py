@@ -40,6 +40,8 @@ class AssemblyRequest:
                 script), yade (a Python script), spheres (a CSV of every grain's spheres). Each grain becomes a clump of
                 spheres.
             format_ (AssemblyRequestFormat | Unset): Mesh format of the bundle. Default: AssemblyRequestFormat.STL.
+            model (None | str | Unset): Model name (GET /models): the grains the catalog lacks are generated with it, and
+                only its grains are poured. Omitted: any catalog grains, and the default model for the grains they lack.
             seed (int | Unset):  Default: 0.
             shape (None | ShapeRange | Unset):
             size (None | SizeRange | Unset):
@@ -50,6 +52,7 @@ class AssemblyRequest:
     container: ContainerSpec | Unset = UNSET
     exports: list[AssemblyRequestExportsItem] | Unset = UNSET
     format_: AssemblyRequestFormat | Unset = AssemblyRequestFormat.STL
+    model: None | str | Unset = UNSET
     seed: int | Unset = 0
     shape: None | ShapeRange | Unset = UNSET
     size: None | SizeRange | Unset = UNSET
@@ -82,6 +85,12 @@ class AssemblyRequest:
         if not isinstance(self.format_, Unset):
             format_ = self.format_.value
 
+
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        else:
+            model = self.model
 
         seed = self.seed
 
@@ -119,6 +128,8 @@ class AssemblyRequest:
             field_dict["exports"] = exports
         if format_ is not UNSET:
             field_dict["format"] = format_
+        if model is not UNSET:
+            field_dict["model"] = model
         if seed is not UNSET:
             field_dict["seed"] = seed
         if shape is not UNSET:
@@ -170,6 +181,16 @@ class AssemblyRequest:
             format_ = AssemblyRequestFormat(_format_)
 
 
+
+
+        def _parse_model(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
 
 
         seed = d.pop("seed", UNSET)
@@ -229,6 +250,7 @@ class AssemblyRequest:
             container=container,
             exports=exports,
             format_=format_,
+            model=model,
             seed=seed,
             shape=shape,
             size=size,

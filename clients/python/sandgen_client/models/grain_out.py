@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 import datetime
 
@@ -45,6 +46,8 @@ class GrainOut:
             sphericity (float | None): True sphericity pi^(1/3) (6 V)^(2/3) / A (depends on mesh resolution).
             volume (float): mm^3
             watertight (bool):
+            model_name (None | str | Unset): The model that made it, by name (e.g. `f50-cpu`; null for grains stored before
+                names were kept).
      """
 
     c: float
@@ -67,6 +70,7 @@ class GrainOut:
     sphericity: float | None
     volume: float
     watertight: bool
+    model_name: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
 
@@ -119,6 +123,12 @@ class GrainOut:
 
         watertight = self.watertight
 
+        model_name: None | str | Unset
+        if isinstance(self.model_name, Unset):
+            model_name = UNSET
+        else:
+            model_name = self.model_name
+
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -144,6 +154,8 @@ class GrainOut:
             "volume": volume,
             "watertight": watertight,
         })
+        if model_name is not UNSET:
+            field_dict["model_name"] = model_name
 
         return field_dict
 
@@ -225,6 +237,16 @@ class GrainOut:
 
         watertight = d.pop("watertight")
 
+        def _parse_model_name(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        model_name = _parse_model_name(d.pop("model_name", UNSET))
+
+
         grain_out = cls(
             c=c,
             d_mm=d_mm,
@@ -246,6 +268,7 @@ class GrainOut:
             sphericity=sphericity,
             volume=volume,
             watertight=watertight,
+            model_name=model_name,
         )
 
 

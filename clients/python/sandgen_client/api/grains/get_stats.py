@@ -31,6 +31,7 @@ def _get_kwargs(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -130,6 +131,13 @@ def _get_kwargs(
         json_job = job
     params["job"] = json_job
 
+    json_model_version: None | str | Unset
+    if isinstance(model_version, Unset):
+        json_model_version = UNSET
+    else:
+        json_model_version = model_version
+    params["model_version"] = json_model_version
+
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -198,6 +206,7 @@ def sync_detailed(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
@@ -220,8 +229,11 @@ def sync_detailed(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -246,6 +258,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )
 
@@ -271,6 +284,7 @@ def sync(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
@@ -293,8 +307,11 @@ def sync(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -320,6 +337,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     ).parsed
 
@@ -339,6 +357,7 @@ async def asyncio_detailed(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> Response[HTTPValidationError | Message | StatsOut]:
     """ Stats
@@ -361,8 +380,11 @@ async def asyncio_detailed(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -387,6 +409,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )
 
@@ -412,6 +435,7 @@ async def asyncio(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> HTTPValidationError | Message | StatsOut | None:
     """ Stats
@@ -434,8 +458,11 @@ async def asyncio(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -461,5 +488,6 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )).parsed

@@ -37,6 +37,7 @@ def _get_kwargs(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> dict[str, Any]:
     
@@ -157,6 +158,13 @@ def _get_kwargs(
         json_job = job
     params["job"] = json_job
 
+    json_model_version: None | str | Unset
+    if isinstance(model_version, Unset):
+        json_model_version = UNSET
+    else:
+        json_model_version = model_version
+    params["model_version"] = json_model_version
+
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -229,6 +237,7 @@ def sync_detailed(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
@@ -256,8 +265,11 @@ def sync_detailed(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -286,6 +298,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )
 
@@ -315,6 +328,7 @@ def sync(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
@@ -342,8 +356,11 @@ def sync(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -373,6 +390,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     ).parsed
 
@@ -396,6 +414,7 @@ async def asyncio_detailed(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> Response[GrainPage | HTTPValidationError | Message]:
     """ List Grains
@@ -423,8 +442,11 @@ async def asyncio_detailed(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -453,6 +475,7 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )
 
@@ -482,6 +505,7 @@ async def asyncio(
     convexity_max: float | None | Unset = UNSET,
     model: None | str | Unset = UNSET,
     job: None | str | Unset = UNSET,
+    model_version: None | str | Unset = UNSET,
 
 ) -> GrainPage | HTTPValidationError | Message | None:
     """ List Grains
@@ -509,8 +533,11 @@ async def asyncio(
         convexity_min (float | None | Unset): Smallest convexity V / V(hull) (inclusive); grains
             without it are left out.
         convexity_max (float | None | Unset): Largest convexity (inclusive).
-        model (None | str | Unset): Model version.
+        model (None | str | Unset): Model name (e.g. `f50-cpu`): the grains that model made, also
+            after it was removed from the service. Grains stored before names were kept match
+            `model_version` only.
         job (None | str | Unset): Generation job id.
+        model_version (None | str | Unset): Model version (a model card's `version`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -540,5 +567,6 @@ convexity_min=convexity_min,
 convexity_max=convexity_max,
 model=model,
 job=job,
+model_version=model_version,
 
     )).parsed
