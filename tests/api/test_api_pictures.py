@@ -126,6 +126,25 @@ def test_a_damaged_or_empty_stored_mesh_is_a_clear_error_not_a_500(client, api_c
     assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]
 
 
+def test_a_damaged_or_empty_stored_mesh_is_no_500_on_the_mesh_route_either(client, api_catalog):
+    from sandgen.catalog.storage import encode_mesh
+    from sandgen.data.synth import synth_grains
+
+    settings = api_catalog[0]
+    verts, faces = synth_grains(1, seed=2)
+    bad_faces = faces.copy()
+    bad_faces[0, 0] = 10_000
+    for what, blob in {"truncated": encode_mesh(verts[0], faces)[:40], "not zlib": b"\x00\x01 no mesh here",
+                       "a face beyond the vertices": encode_mesh(verts[0], bad_faces)}.items():
+        grain_id = add_grain(settings, blob)
+        for fmt in ("stl", "ply", "obj"):
+            r = client.get(f"/grains/{grain_id}/mesh", params={"format": fmt})
+            assert r.status_code == 422, (what, fmt, r.status_code, r.text)
+            assert r.json()["detail"].startswith(f"grain {grain_id}: its stored mesh is damaged: "), what
+    r = client.get(f"/grains/{add_grain(settings, b'')}/mesh")
+    assert r.status_code == 410 and "no stored mesh" in r.json()["detail"]
+
+
 def test_concurrent_first_requests_render_the_picture_once(client, api_catalog, caplog):
     import logging
     import threading

@@ -162,18 +162,21 @@ def get_grain(grain_id: GrainId, request: Request, session: SessionDep):
                        410: {"description": "The grain's mesh is no longer stored"}})
 def grain_mesh(grain_id: GrainId, session: SessionDep,
                format: Annotated[MeshFormatName, Query(description="Mesh file format.")] = DEFAULT_FORMAT):
-    """The grain's mesh in mm, in one of the mesh formats (binary STL by default)."""
-    from sandgen.catalog.storage import decode_mesh
+    """The grain's mesh in mm, in one of the mesh formats (binary STL by default). A grain whose mesh is
+    gone is a 410, one whose stored mesh is damaged a 422."""
+    from sandgen.catalog.pictures import MeshNotStored, stored_mesh
 
     grain = queries.get_grain(session, grain_id, with_mesh=True) if is_row_id(grain_id) else None
     if grain is None:
         return JSONResponse({"detail": "no grain with this id"}, status_code=404)
-    try:
-        vertices, faces = decode_mesh(queries.mesh_blob(session, grain))
-    except LookupError as exc:  # a mesh reference whose grain is gone: the catalog lost that mesh
-        return JSONResponse({"detail": str(exc)}, status_code=410)
     fmt = MESH_FORMATS[format]
-    return Response(mesh_bytes(vertices, faces, fmt.name), media_type=fmt.media_type,
+    try:
+        body = mesh_bytes(*stored_mesh(session, grain), fmt.name)
+    except MeshNotStored as exc:  # e.g. a mesh reference whose grain is gone: the catalog lost that mesh
+        return JSONResponse({"detail": str(exc)}, status_code=410)
+    except (ValueError, IndexError) as exc:  # bytes that do not decode, faces beyond the vertices
+        return JSONResponse({"detail": f"grain {grain_id}: its stored mesh is damaged: {exc}"}, status_code=422)
+    return Response(body, media_type=fmt.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{grain_id}{fmt.suffix}"'})
 
 

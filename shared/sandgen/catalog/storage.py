@@ -79,13 +79,17 @@ def encode_mesh(vertices: np.ndarray, faces: np.ndarray) -> bytes:
 
 
 def decode_mesh(blob: bytes) -> tuple[np.ndarray, np.ndarray]:
-    """Stored bytes -> (vertices (n, 3) float64 mm, faces (m, 3) int64), vertex order kept."""
+    """Stored bytes -> (vertices (n, 3) float64 mm, faces (m, 3) int64), vertex order kept; ValueError
+    for faces that name vertices the mesh lacks."""
     if blob[:4] == TEMPLATE_MAGIC:
         return _decode_template(blob)
     import trimesh
 
     mesh = trimesh.load(io.BytesIO(zlib.decompress(blob)), file_type="ply", process=False, force="mesh")
-    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+    vertices, faces = np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
+    if faces.size and (faces.min() < 0 or faces.max() >= len(vertices)):
+        raise ValueError(f"faces name vertices {faces.min()}..{faces.max()} of {len(vertices)}")
+    return vertices, faces
 
 
 def mesh_reference(grain_id: str) -> bytes:
