@@ -107,7 +107,8 @@ def sync_detailed(
 ) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
-     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default). A grain whose mesh is
+    gone is a 410, one whose stored mesh is damaged a 422.
 
     Args:
         grain_id (str): The grain's id (a UUID).
@@ -143,7 +144,8 @@ def sync(
 ) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
-     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default). A grain whose mesh is
+    gone is a 410, one whose stored mesh is damaged a 422.
 
     Args:
         grain_id (str): The grain's id (a UUID).
@@ -174,7 +176,8 @@ async def asyncio_detailed(
 ) -> Response[Any | File | HTTPValidationError | Message]:
     """ Grain Mesh
 
-     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default). A grain whose mesh is
+    gone is a 410, one whose stored mesh is damaged a 422.
 
     Args:
         grain_id (str): The grain's id (a UUID).
@@ -210,7 +213,8 @@ async def asyncio(
 ) -> Any | File | HTTPValidationError | Message | None:
     """ Grain Mesh
 
-     The grain's mesh in mm, in one of the mesh formats (binary STL by default).
+     The grain's mesh in mm, in one of the mesh formats (binary STL by default). A grain whose mesh is
+    gone is a 410, one whose stored mesh is damaged a 422.
 
     Args:
         grain_id (str): The grain's id (a UUID).
