@@ -210,5 +210,6 @@ class CeleryWorker(ManagedProcess):
 
     def __init__(self, settings: Settings, queues: str = "generation", concurrency: int = 1,
                  log_path: Path | None = None):
+        self.queues = queues
         super().__init__([sys.executable, "-m", "services.cli", "worker", "--queues", queues,
                           "--concurrency", str(concurrency)], settings_env(settings), log_path)

@@ -90,11 +90,11 @@ def worker(
 
     # OpenMP pools (torch, PyMeshLab) of the worker's processes get SANDGEN_THREADS threads, not every core.
     os.environ.setdefault("OMP_NUM_THREADS", str(settings.sandgen_threads))
-    from services.worker.celery_app import make_celery
+    from services.worker.celery_app import make_celery, node_name
 
     celery = make_celery(settings)
     celery.worker_main(["worker", "-Q", ",".join(names), "--concurrency", str(concurrency), "--pool", "prefork",
-                        "--loglevel", loglevel, "-n", f"{'+'.join(names)}@%h", "--without-gossip",
+                        "--loglevel", loglevel, "-n", node_name(names), "--without-gossip",
                         "--without-mingle"])
 
 

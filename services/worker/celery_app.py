@@ -7,11 +7,20 @@ result backend: tasks ignore their results.
 
 from __future__ import annotations
 
+import os
+import socket
+
 from celery import Celery
 
 from sandgen.config import Settings
 
 TASK_MODULES = ["services.worker.tasks", "services.worker.deposition", "services.worker.reconcile"]
+
+
+def node_name(queues: list[str], pid: int | None = None) -> str:
+    """The Celery node name of `sandgen worker` on these queues in process `pid` (default: this one):
+    one per worker process, so that control replies of two workers on one host are told apart."""
+    return f"{'+'.join(queues)}-{pid or os.getpid()}@{socket.gethostname()}"
 
 
 def make_celery(settings: Settings | None = None) -> Celery:

@@ -84,8 +84,14 @@ def queued_work(redis_client, queue: str) -> set[WorkKey]:
 
 
 def held_work(celery_app, timeout: float = INSPECT_TIMEOUT_S) -> tuple[set[WorkKey], int]:
-    """Work the live workers hold (active, reserved, scheduled), and how many workers answered."""
-    inspect = celery_app.control.inspect(timeout=timeout)
+    """Work the live workers hold (active, reserved, scheduled), and how many workers answered.
+
+    A ping finds the live workers (it waits out the timeout); the three questions then end as soon as
+    each of them has answered, so a pass costs about one timeout instead of three."""
+    answering = len(celery_app.control.ping(timeout=timeout) or [])
+    if not answering:
+        return set(), 0
+    inspect = celery_app.control.inspect(timeout=timeout, limit=answering)
     held: set[WorkKey] = set()
     workers: set[str] = set()
     for method in (inspect.active, inspect.reserved, inspect.scheduled):

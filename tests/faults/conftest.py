@@ -78,9 +78,11 @@ class Cluster:
 
 
 def _answers(app, worker: CeleryWorker) -> bool:
-    """True when the given worker process (by pid) answers the broker's `stats` control command."""
-    stats = app.control.inspect(timeout=1.0).stats() or {}
-    return any(s.get("pid") == worker.pid for s in stats.values())
+    """True when the given worker process answers a ping addressed to its node name (the answer ends the
+    wait: no timeout to sit out)."""
+    from services.worker.celery_app import node_name
+
+    return bool(app.control.ping(destination=[node_name(worker.queues.split(","), worker.pid)], timeout=1.0))
 
 
 def kill_group(worker: CeleryWorker) -> None:
