@@ -36,3 +36,13 @@ def test_chamfer_matrix_matches_pairwise_calls():
     for i in range(5):
         for j in range(4):
             assert abs(float(m[i, j]) - brute_chamfer(a[i].numpy(), b[j].numpy())) < 1e-9
+
+
+def test_the_matrix_of_a_set_with_itself_is_the_full_one_computed_once_per_pair():
+    torch.manual_seed(1)
+    a = torch.randn(7, 30, 3)
+    full = chamfer_matrix(a, a, block=3)
+    own = chamfer_matrix(a, block=2)
+    assert torch.equal(own, own.T) and torch.all(own.diagonal() == 0)
+    off = ~torch.eye(7, dtype=torch.bool)
+    assert torch.allclose(own[off], full[off], rtol=1e-5, atol=1e-6)

@@ -42,17 +42,29 @@ def chamfer(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     return d.min(dim=2).values.clamp_min(0.0).mean(dim=1) + d.min(dim=1).values.clamp_min(0.0).mean(dim=1)
 
 
-def chamfer_matrix(a: torch.Tensor, b: torch.Tensor, block: int = 64) -> torch.Tensor:
-    """Chamfer distance between every cloud of a and every cloud of b.
+def chamfer_matrix(a: torch.Tensor, b: torch.Tensor | None = None, block: int = 64) -> torch.Tensor:
+    """Chamfer distance between every cloud of a and every cloud of b (b None: of a with itself, where
+    each pair is computed once and the diagonal is zero).
 
     Parameters
     ----------
-    a : (N, n, 3); b : (M, m, 3); block : rows of a handled at once.
+    a : (N, n, 3); b : (M, m, 3) or None; block : rows of a handled at once (b None: block * N pairs).
 
     Returns
     -------
-    (N, M) tensor.
+    (N, M) tensor ((N, N) when b is None).
     """
+    if b is None:
+        n = len(a)
+        first, second = torch.triu_indices(n, n, 1)
+        out = torch.zeros(n, n, dtype=a.dtype)
+        step = max(1, block * n)
+        for s in range(0, len(first), step):
+            i, j = first[s : s + step], second[s : s + step]
+            d = chamfer(a[i], a[j])
+            out[i, j] = d
+            out[j, i] = d
+        return out
     rows = []
     for i in range(0, len(a), block):
         ai = a[i : i + block]

@@ -73,8 +73,10 @@ def subsample_clouds(meshes: list, n_grains: int, n_points: int, rng: np.random.
     return torch.from_numpy(np.stack(clouds))
 
 
-def _cd(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    block = max(1, int(2e7 // (len(b) * a.shape[1] * b.shape[1])))
+def _cd(a: torch.Tensor, b: torch.Tensor | None = None) -> torch.Tensor:
+    """chamfer_matrix(a, b) in blocks of about 2e7 point pairs (b None: a against itself)."""
+    other = a if b is None else b
+    block = max(1, int(2e7 // (len(other) * a.shape[1] * other.shape[1])))
     return chamfer_matrix(a, b, block=block)
 
 
@@ -92,8 +94,8 @@ def generation_metrics(gen: torch.Tensor, ref: torch.Tensor) -> dict:
     accuracy on the union; 0.5 is ideal), and the matrices' shapes.
     """
     d_gr = _cd(gen, ref)
-    d_gg = _cd(gen, gen)
-    d_rr = _cd(ref, ref)
+    d_gg = _cd(gen)
+    d_rr = _cd(ref)
     mmd = float(d_gr.min(dim=0).values.mean())
     cov = float(len(torch.unique(d_gr.argmin(dim=1))) / len(ref))
     g, r = len(gen), len(ref)
