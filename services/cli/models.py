@@ -30,6 +30,17 @@ def _registry():
     return settings, ModelRegistry.of(settings)
 
 
+def _resolved(name: str | None):
+    """(settings, registry, the directory of model `name`), or exit 2 naming the served models."""
+    from sandgen.model.registry import UnknownModel
+
+    settings, registry = _registry()
+    try:
+        return settings, registry, registry.resolve(name)
+    except UnknownModel as exc:
+        fail(str(exc))
+
+
 def _report_text(summary: dict) -> str:
     h = summary["headline"]
     if h is None:
@@ -104,13 +115,7 @@ def remove_cmd(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Remove a model from the models folder. Its grains stay in the catalog with their model_version."""
-    from sandgen.model.registry import UnknownModel
-
-    settings, registry = _registry()
-    try:
-        path = registry.resolve(name)
-    except UnknownModel as exc:
-        fail(str(exc))
+    settings, registry, path = _resolved(name)
     summary = registry.summary(name)
     if summary["default"] and not force:
         fail(f"{name} is the default model (SANDGEN_MODEL_DIR): give --force to remove it anyway (the service then "
@@ -137,14 +142,9 @@ def bench_model_memory(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Resident memory a loaded model takes in a worker process (onnx backend), and how many fit a budget."""
-    from sandgen.model.registry import UnknownModel
     from services.bench.model_memory import model_memory
 
-    settings, registry = _registry()
-    try:
-        path = registry.resolve(name)
-    except UnknownModel as exc:
-        fail(str(exc))
+    settings, _, path = _resolved(name)
     result = model_memory(path, copies=copies, n=n, threads=threads, budget_mb=budget_mb)
     steps = ", ".join(f"{s['sampled_mb']:.0f}" for s in result["steps"])
     emit(result, as_json, f"{path.name} ({result['version']}), onnx, {threads} thread(s): worker RSS "
