@@ -174,12 +174,12 @@ def test_the_orders_use_the_selected_model(models_site, page):
     p.select_option("#model-select", "")
     sent = len(posted)
     p.click("#assembly-submit")
-    for _ in range(100):
-        if len(posted) > sent:
+    for _ in range(100):  # the browser logs each refused request once its answer is in, after the request
+        if len(posted) > sent and sum("503" in e for e in page.errors) >= 2:
             break
         p.wait_for_timeout(50)
     assert posted[-1][0] == models_site.url + "/assemblies" and "model" not in posted[-1][1]
-    page.errors[:] = [e for e in page.errors if "503" not in e]  # the browser logs the refused request
+    page.errors[:] = [e for e in page.errors if "503" not in e]
 
 
 def test_the_model_page_shows_the_report_card(models_site, page):
