@@ -100,6 +100,18 @@ def uniform_walks(edges: np.ndarray, n_vertices: int, num_walks: int, walk_lengt
     return walks
 
 
+#: node2vec_features already computed in this process, by (faces digest, n_vertices, seed): the
+#: computation is deterministic, so a second model of the same template reuses the first's array.
+_COMPUTED: dict[tuple, np.ndarray] = {}
+
+
+def _computed(faces: np.ndarray, n_vertices: int, seed: int) -> np.ndarray:
+    key = (faces.shape, zlib.crc32(faces.tobytes()), n_vertices, seed)
+    if key not in _COMPUTED:
+        _COMPUTED[key] = node2vec_features(faces, n_vertices, seed=seed)
+    return _COMPUTED[key]
+
+
 def load_or_compute(path: Path, faces: np.ndarray, n_vertices: int, seed: int = 0) -> np.ndarray:
     """The features saved at `path` (n_vertices, 8), computing and saving them when absent."""
     path = Path(path)
@@ -108,7 +120,7 @@ def load_or_compute(path: Path, faces: np.ndarray, n_vertices: int, seed: int = 
         if feats.shape != (n_vertices, N2V_DIMS):
             raise ValueError(f"{path} holds features of shape {feats.shape}, expected ({n_vertices}, {N2V_DIMS})")
         return feats.astype(np.float32)
-    feats = node2vec_features(faces, n_vertices, seed=seed)
+    feats = _computed(np.asarray(faces, dtype=np.int64), n_vertices, seed).copy()
     path.parent.mkdir(parents=True, exist_ok=True)
     np.save(path, feats)
     return feats
