@@ -108,7 +108,7 @@ def cluster(tmp_path_factory, tiny_model_dir):
             settings = Settings(
                 database_url=f"postgresql+psycopg://postgres@127.0.0.1:{proxy.port}/{name}?connect_timeout=3",
                 celery_broker_url=redis_server.url, sandgen_data_dir=logs, sandgen_model_dir=tiny_model_dir,
-                sandgen_batch_size=8, sandgen_reconcile_s=2.0, sandgen_retry_backoff_s=0.5, sandgen_task_retries=3,
+                sandgen_batch_size=8, sandgen_reconcile_s=1.0, sandgen_retry_backoff_s=0.5, sandgen_task_retries=3,
                 sandgen_require_keys=True, sandgen_rate_limit_per_minute=100_000)
             with session_scope(Settings(database_url=direct_url)) as s:
                 _, token = create_key(s, "faults", "generate,assemble,read", max_queued_grains=100_000)
