@@ -36,6 +36,7 @@ class Cluster:
     key: str
     logs: Path
     started: list = field(default_factory=list)  # every process started, stopped at teardown whatever happens
+    _api: ApiServer | None = None
 
     def worker(self, name: str, queues: str = "generation") -> CeleryWorker:
         """Start a Celery worker process and wait until it answers a ping."""
@@ -60,9 +61,11 @@ class Cluster:
         raise RuntimeError(f"worker {name} not ready in 90 s:\n{w.log_tail()}")
 
     def api(self) -> ApiServer:
-        server = ApiServer(self.settings, log_path=self.logs / "api.log")
-        self.started.append(server)
-        return server
+        """The module's API server: started on first use, kept for the module's tests (stopped at teardown)."""
+        if self._api is None or not self._api.alive():
+            self._api = ApiServer(self.settings, log_path=self.logs / "api.log")
+            self.started.append(self._api)
+        return self._api
 
     def headers(self) -> dict:
         return {"X-API-Key": self.key}

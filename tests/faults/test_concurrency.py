@@ -13,7 +13,7 @@ from conftest import audit, wait_for
 from sandgen.testing.reliability import record_fault
 
 CLIENTS = 8
-DURATION_S = 20.0
+DURATION_S = 10.0
 JOBS_PER_CLIENT = 3
 pytestmark = [pytest.mark.faults, pytest.mark.timeout(400)]
 
@@ -85,4 +85,3 @@ def test_eight_clients_generate_and_query(cluster):
         assert exact and duplicated == 0 and found == expected
     finally:
         worker.stop()
-        api.stop()

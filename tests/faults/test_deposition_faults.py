@@ -73,7 +73,6 @@ def test_failed_deposition_is_recorded_and_grains_stay(seeded):
         assert _grains(cluster) == SEEDED
     finally:
         worker.stop()
-        api.stop()
 
 
 def test_blender_killed_mid_pour_then_retried(seeded):
@@ -115,4 +114,3 @@ def test_blender_killed_mid_pour_then_retried(seeded):
         assert _grains(cluster) == SEEDED
     finally:
         worker.stop()
-        api.stop()

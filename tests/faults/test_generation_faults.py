@@ -58,7 +58,6 @@ def test_worker_sigkilled_mid_job_then_replaced(cluster):
                           running_at_kill=running)
     finally:
         first.stop()
-        api.stop()
 
 
 def test_redis_restarted_mid_job(cluster):
@@ -75,7 +74,6 @@ def test_redis_restarted_mid_job(cluster):
         _check_and_record(cluster, job_id, "redis_restart", t0, batches_done_at_restart=before)
     finally:
         worker.stop()
-        api.stop()
 
 
 def test_postgres_unreachable_then_back(cluster):
@@ -113,7 +111,6 @@ def test_postgres_unreachable_then_back(cluster):
         assert retried["task_retries"] + retried["reconciler_resends"] > 0  # the worker met the outage
     finally:
         worker.stop()
-        api.stop()
 
 
 def test_broker_down_when_a_job_is_submitted(cluster):
@@ -137,4 +134,3 @@ def test_broker_down_when_a_job_is_submitted(cluster):
         _check_and_record(cluster, job_id, "broker_down_at_submit", t0, submit_s=round(submit_s, 2))
     finally:
         worker.stop()
-        api.stop()

@@ -89,7 +89,6 @@ def test_cancel_stops_the_running_batch_and_frees_the_quota_when_it_stops(cluste
         assert _queued(cluster) == 0
     finally:
         worker.stop()
-        api.stop()
 
 
 def test_a_batch_at_its_attempt_cap_fails_the_job_and_no_further_batch_starts(cluster, tiny_boxes):
@@ -113,4 +112,3 @@ def test_a_batch_at_its_attempt_cap_fails_the_job_and_no_further_batch_starts(cl
         assert _queued(cluster) == 0
     finally:
         worker.stop()
-        api.stop()
