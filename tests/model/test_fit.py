@@ -26,7 +26,7 @@ def _scan_folder(grain_folder: Path, out: Path, count: int, scale: float = 1000.
     return out
 
 
-FIT_ARGS = dict(unit="um", preset="tiny", seeds=(11, 12, 13), report_n=20)
+FIT_ARGS = dict(unit="um", preset="tiny", seeds=(11, 12, 13), report_n=12)
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +52,7 @@ def test_fit_takes_meshes_to_a_model_with_its_report_card(fitted, tmp_path):
     d_mm = np.array([r["D"] for r in training.manifest])
     assert 0.04 < np.median(d_mm) < 0.6  # µm files read back in mm
     report = json.loads((model / "report.json").read_text())
-    assert [s["seed"] for s in report["seeds"]] == [11, 12, 13] and report["n"] == 20
+    assert [s["seed"] for s in report["seeds"]] == [11, 12, 13] and report["n"] == 12
     assert all("c2st" in s["checks"] and "sphericity" in s["checks"]["ks"] for s in report["seeds"])
     for plot in report["plots"].values():
         assert (model / plot).stat().st_size > 1000
