@@ -93,8 +93,8 @@ class Settings(BaseSettings):
     sandgen_reliability_dir: Path = Field(
         default=Path("out") / "reliability", description="Folder of the reliability records the fault tests write.")
     sandgen_model_cache: int = Field(default=8, ge=1, description=(
-        "Loaded models a worker process keeps, the least recently used dropped first (about 30 MB each for "
-        "the shipped model: `sandgen bench model-memory`)."))
+        "Loaded models a worker process keeps, the least recently used dropped first (about 24 MB each for "
+        "the shipped model after the first: `sandgen bench model-memory`)."))
     sandgen_reconcile_s: float = Field(
         default=30.0, gt=0, description="Service mode: seconds between reconciler passes (lost batches re-sent).")
 
