@@ -292,6 +292,69 @@ def _deep_queries(settings: Settings, ref, rng: np.random.Generator, n: int, pag
     return out
 
 
+def _load_rows(settings: Settings, ref, n_rows: int, seed: int) -> dict:
+    """Bulk-load the rows (_bulk_load), analyse the table, and count what it holds: {"load", "table_bytes",
+    "stored", "distinct", "per_model"}."""
+    from sqlalchemy import func, select, text
+
+    from sandgen.catalog.db import engine_for, session_scope
+    from sandgen.catalog.models import Grain
+
+    load = _bulk_load(settings, ref, n_rows, seed)
+    with engine_for(settings.catalog_url).connect() as conn:
+        conn.execution_options(isolation_level="AUTOCOMMIT").execute(text("VACUUM ANALYZE grains"))
+        table_bytes = conn.execute(text("SELECT pg_total_relation_size('grains')")).scalar_one()
+    with session_scope(settings) as s:
+        stored = s.execute(select(func.count()).select_from(Grain)).scalar_one()
+        distinct = s.execute(select(func.count(func.distinct(Grain.id)))).scalar_one()
+        per_model = dict(s.execute(select(Grain.model_name, func.count()).group_by(Grain.model_name)).all())
+    return {"load": load, "table_bytes": int(table_bytes), "stored": int(stored), "distinct": int(distinct),
+            "per_model": {str(k): int(v) for k, v in per_model.items()}}
+
+
+def _time_requests(settings: Settings, boxes: list[dict], deep: dict[str, list[dict]], total: int,
+                   per_model: dict[str, int]) -> tuple[dict, dict, dict]:
+    """Each query of run_rows_bench through a real `sandgen serve` (after three untimed warm-up boxes):
+    (times {query: [ms]}, stats methods {query: {exact, sampled}}, matched fractions {query: [fraction]})."""
+    import httpx
+    from tqdm import tqdm
+
+    from services.api.server import ApiServer
+
+    names = [name for name, _ in BENCH_MODELS]
+    times: dict[str, list[float]] = {q: [] for q in (
+        "GET /grains", "GET /grains?model=", "GET /stats", "GET /stats?model=", "GET /stats?model= (no box)",
+        *deep)}
+    methods = {q: {"exact": 0, "sampled": 0} for q in times if q.startswith("GET /stats")}
+    matched: dict[str, list[float]] = {q: [] for q in methods}
+
+    def timed(client, query: str, path: str, params: dict) -> None:
+        t = time.perf_counter()
+        r = client.get(path, params=params)
+        times[query].append(1000 * (time.perf_counter() - t))
+        body = r.raise_for_status().json()
+        if query in methods:
+            methods[query][body["method"]] += 1
+            scope = total if "model" not in params else per_model.get(params["model"], 0)
+            matched[query].append(body["count"] / max(scope, 1))
+
+    with ApiServer(settings) as server, httpx.Client(base_url=server.url, timeout=60) as client:
+        for box in boxes[:3]:  # warm-up: the server's first requests, not timed
+            for path in ("/grains", "/stats"):
+                client.get(path, params=box).raise_for_status()
+        for i, box in enumerate(tqdm(boxes, desc="queries", leave=False, disable=None)):
+            of_model = box | {"model": names[i % len(names)]}
+            timed(client, "GET /grains", "/grains", box)
+            timed(client, "GET /grains?model=", "/grains", of_model)
+            timed(client, "GET /stats", "/stats", box)
+            timed(client, "GET /stats?model=", "/stats", of_model)
+            timed(client, "GET /stats?model= (no box)", "/stats", {"model": names[i % len(names)]})
+        for query, queries_ in deep.items():
+            for params in tqdm(queries_, desc="deep pages", leave=False, disable=None):
+                timed(client, query, "/grains", params)
+    return times, methods, matched
+
+
 def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed: int = 0,
                    n_reference: int = 2048, deep_page: int = 100) -> dict:
     """Bulk-load n_rows synthetic rows (bulk.synthetic_rows) of two models (BENCH_MODELS, half each) and
@@ -315,13 +378,7 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
      requests}, "stats_methods": {query: {exact, sampled}}, "matched_fraction": {query: {min, median, max}},
      "plans": {query: EXPLAIN lines}, "table_bytes", ...}
     """
-    import httpx
-    from sqlalchemy import func, select, text
-    from tqdm import tqdm
-
-    from sandgen.catalog.db import engine_for, session_scope, upgrade
-    from sandgen.catalog.models import Grain
-    from services.api.server import ApiServer
+    from sandgen.catalog.db import engine_for, upgrade
 
     if deep_page < 2:
         raise RuntimeError("the deep page is page 2 or later")
@@ -334,61 +391,25 @@ def run_rows_bench(n_rows: int, n_requests: int, database_url: str | None, seed:
     try:
         upgrade(settings.catalog_url)
         ref = _reference_grains(settings, n_reference, seed, BENCH_MODELS[0])
-        load = _bulk_load(settings, ref, n_rows, seed)
-        with engine_for(settings.catalog_url).connect() as conn:
-            conn.execution_options(isolation_level="AUTOCOMMIT").execute(text("VACUUM ANALYZE grains"))
-            table_bytes = conn.execute(text("SELECT pg_total_relation_size('grains')")).scalar_one()
-        with session_scope(settings) as s:
-            stored = s.execute(select(func.count()).select_from(Grain)).scalar_one()
-            distinct = s.execute(select(func.count(func.distinct(Grain.id)))).scalar_one()
-            per_model = dict(s.execute(select(Grain.model_name, func.count()).group_by(Grain.model_name)).all())
+        loaded = _load_rows(settings, ref, n_rows, seed)
         total = n_rows + len(ref.grain_ids)
-        names = [name for name, _ in BENCH_MODELS]
         fractions = np.exp(rng.uniform(np.log(0.001), np.log(0.1), n_requests))
         boxes = [_box(ref, float(f), rng) for f in fractions]
         deep = {f"GET /grains page {deep_page}": _deep_queries(settings, ref, rng, n_requests, deep_page, total, False),
                 f"GET /grains?model= page {deep_page}": _deep_queries(settings, ref, rng, n_requests, deep_page, total,
                                                                       True)}
-        times: dict[str, list[float]] = {q: [] for q in (
-            "GET /grains", "GET /grains?model=", "GET /stats", "GET /stats?model=", "GET /stats?model= (no box)",
-            *deep)}
-        methods = {q: {"exact": 0, "sampled": 0} for q in times if q.startswith("GET /stats")}
-        matched: dict[str, list[float]] = {q: [] for q in methods}
-
-        def timed(client, query: str, path: str, params: dict) -> dict:
-            t = time.perf_counter()
-            r = client.get(path, params=params)
-            times[query].append(1000 * (time.perf_counter() - t))
-            body = r.raise_for_status().json()
-            if query in methods:
-                methods[query][body["method"]] += 1
-                scope = total if "model" not in params else per_model.get(params["model"], 0)
-                matched[query].append(body["count"] / max(scope, 1))
-            return body
-
-        with ApiServer(settings) as server, httpx.Client(base_url=server.url, timeout=60) as client:
-            for box in boxes[:3]:  # warm-up: the server's first requests, not timed
-                for path in ("/grains", "/stats"):
-                    client.get(path, params=box).raise_for_status()
-            for i, box in enumerate(tqdm(boxes, desc="queries", leave=False, disable=None)):
-                of_model = box | {"model": names[i % len(names)]}
-                timed(client, "GET /grains", "/grains", box)
-                timed(client, "GET /grains?model=", "/grains", of_model)
-                timed(client, "GET /stats", "/stats", box)
-                timed(client, "GET /stats?model=", "/stats", of_model)
-                timed(client, "GET /stats?model= (no box)", "/stats", {"model": names[i % len(names)]})
-            for query, queries_ in deep.items():
-                for params in tqdm(queries_, desc="deep pages", leave=False, disable=None):
-                    timed(client, query, "/grains", params)
+        times, methods, matched = _time_requests(settings, boxes, deep, total, loaded["per_model"])
+        first = BENCH_MODELS[0][0]
         largest = boxes[int(np.argmax(fractions))]
         plans = {f"{name} (largest box)": lines for name, lines in _plans(settings, largest).items()}
-        plans |= {f"{name} (largest box, model={names[0]})": lines
-                  for name, lines in _plans(settings, largest | {"model": names[0]}).items()}
+        plans |= {f"{name} (largest box, model={first})": lines
+                  for name, lines in _plans(settings, largest | {"model": first}).items()}
+        stored, distinct = loaded["stored"], loaded["distinct"]
         return {
-            "rows": n_rows, "reference_grains": len(ref.grain_ids), "rows_stored": int(stored),
-            "rows_expected": total, "lost": total - int(distinct), "duplicated": int(stored) - int(distinct),
-            "models": {str(k): int(v) for k, v in per_model.items()},
-            "database": "postgresql", "load": load, "table_bytes": int(table_bytes), "page": PAGE,
+            "rows": n_rows, "reference_grains": len(ref.grain_ids), "rows_stored": stored,
+            "rows_expected": total, "lost": total - distinct, "duplicated": stored - distinct,
+            "models": loaded["per_model"],
+            "database": "postgresql", "load": loaded["load"], "table_bytes": loaded["table_bytes"], "page": PAGE,
             "deep_page": deep_page,
             "latency": {k: _percentiles(v) for k, v in times.items() if v},
             "stats_methods": methods,
