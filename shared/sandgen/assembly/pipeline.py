@@ -77,6 +77,50 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
     return out, edges
 
 
+def _centred(grains: list[PoolGrain]) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Each pool grain's vertices centred at its volume centroid (mm), and its faces."""
+    local, faces = [], []
+    for g in grains:
+        v, f = np.asarray(g.vertices, dtype=np.float64), np.asarray(g.faces, dtype=np.int64)
+        local.append(v - am.centroid(v, f))
+        faces.append(f)
+    return local, faces
+
+
+def _struck_off(position: np.ndarray, container: Container) -> list[int]:
+    """The poured grains that settled within the container's height (the rest are struck off);
+    DepositionError when fewer than two did."""
+    keep = [k for k in range(len(position)) if position[k, 2] <= container.height_mm]
+    if len(keep) < 2:
+        raise DepositionError("fewer than two grains settled in the container")
+    return keep
+
+
+def _grain_rows(grains: list[PoolGrain], gm: list[dict], used_kept, position: np.ndarray,
+                rotation: np.ndarray) -> list[dict]:
+    """grains.csv's rows: each kept grain's source, measures, position and rotation."""
+    rows = []
+    for k, i in enumerate(used_kept):
+        q, p = rotation[k], position[k]
+        rows.append({"id": k, "source_id": grains[i].id, **{x: gm[i][x] for x in ("D", "C", "F", "E", "volume")},
+                     "x": p[0], "y": p[1], "z": p[2], "qw": q[0], "qx": q[1], "qy": q[2], "qz": q[3]})
+    return rows
+
+
+def _manifest(source: dict | None, container: Container, thickness: float, params: PourParams) -> dict:
+    """The bundle manifest's description of the assembly (the DEM exports add theirs)."""
+    return {
+        "kind": "sandgen assembly",
+        "source": source or {},
+        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm,
+                      "wall_thickness_mm": thickness},
+        "engine": "Blender rigid body (bpy), convex hull collision" if params.collision == "convex_hull"
+        else "Blender rigid body (bpy), mesh collision",
+        "positions": "grains.csv x, y, z: world position (mm) of each grain's volume centroid; qw..qz: "
+                     "rotation from the source mesh centred at its centroid",
+    }
+
+
 def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt: str, out_zip: str | Path,
                    progress: Callable[[dict], None] | None = None, params: PourParams | None = None,
                    contact_tol_d: float = am.DEFAULT_CONTACT_TOLERANCE_D, source: dict | None = None,
@@ -118,11 +162,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         clump_accuracy = check_accuracy(DEFAULT_ACCURACY if clump_accuracy is None else clump_accuracy)
     params = dataclasses.replace(params or PourParams(), seed=int(seed))
     gm = [_grain_metrics(g) for g in grains]
-    local, faces = [], []
-    for g in grains:
-        v, f = np.asarray(g.vertices, dtype=np.float64), np.asarray(g.faces, dtype=np.int64)
-        local.append(v - am.centroid(v, f))
-        faces.append(f)
+    local, faces = _centred(grains)
     volumes = np.array([m["volume"] for m in gm])
     median_d = float(np.median([m["D"] for m in gm]))
     expected = expected_count(container.volume_mm3, float(volumes.mean()))
@@ -134,9 +174,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
     used = result.used
     world_all = am.world_vertices([local[i] for i in used], result.position, result.rotation)
-    keep = [k for k in range(len(used)) if result.position[k, 2] <= container.height_mm]  # strike off
-    if len(keep) < 2:
-        raise DepositionError("fewer than two grains settled in the container")
+    keep = _struck_off(result.position, container)
     used_kept = used[keep]
     world = [world_all[k] for k in keep]
     kfaces = [faces[i] for i in used_kept]
@@ -156,26 +194,12 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         "pour": result.report,
         "seed": int(seed),
     })
-    rows = []
-    for k, i in enumerate(used_kept):
-        q = result.rotation[keep[k]]
-        p = result.position[keep[k]]
-        rows.append({"id": k, "source_id": grains[i].id, **{x: gm[i][x] for x in ("D", "C", "F", "E", "volume")},
-                     "x": p[0], "y": p[1], "z": p[2], "qw": q[0], "qx": q[1], "qy": q[2], "qz": q[3]})
+    rows = _grain_rows(grains, gm, used_kept, result.position[keep], result.rotation[keep])
     if progress:
         progress({"stage": "bundle", "grains": len(world)})
     images = all_sections(world, kfaces, container.radius_mm, container.height_mm)
     thickness = max(2.0 * median_d, 0.05 * container.diameter_mm)
-    manifest = {
-        "kind": "sandgen assembly",
-        "source": source or {},
-        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm,
-                      "wall_thickness_mm": thickness},
-        "engine": "Blender rigid body (bpy), convex hull collision" if params.collision == "convex_hull"
-        else "Blender rigid body (bpy), mesh collision",
-        "positions": "grains.csv x, y, z: world position (mm) of each grain's volume centroid; qw..qz: "
-                     "rotation from the source mesh centred at its centroid",
-    }
+    manifest = _manifest(source, container, thickness, params)
     extra = {}
     if exports:
         from sandgen.dem.exports import dem_members
