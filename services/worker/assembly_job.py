@@ -148,11 +148,8 @@ def plan_deficit(session, settings, filters: Filters, container, have: int | Non
     from sandgen.catalog.queries import where
 
     if have is None:
-        stmt = where(select(func.count(), func.avg(Grain.volume)), grain_filter(filters))
-        version = model_version(settings, model)
-        if version is not None:
-            stmt = stmt.where(Grain.model_version == version)
-        have, mean_volume = session.execute(stmt).one()
+        flt = replace(grain_filter(filters), model_version=model_version(settings, model))
+        have, mean_volume = session.execute(where(select(func.count(), func.avg(Grain.volume)), flt)).one()
     if not have or not mean_volume:
         mean_volume = estimated_volume(session, filters)
     needed = expected_count(container.volume_mm3, float(mean_volume))

@@ -7,6 +7,8 @@ Assembly.params (as stored by POST /assemblies):
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from sandgen.assembly.deposition import Container
@@ -50,10 +52,8 @@ def catalog_candidates(session, filters: Filters, model_version: str | None = No
     from sandgen.catalog.models import Grain
     from sandgen.catalog.queries import where
 
-    stmt = where(select(Grain.id, Grain.volume), grain_filter(filters))
-    if model_version is not None:
-        stmt = stmt.where(Grain.model_version == model_version)
-    rows = session.execute(stmt.order_by(Grain.id)).all()
+    flt = replace(grain_filter(filters), model_version=model_version)
+    rows = session.execute(where(select(Grain.id, Grain.volume), flt).order_by(Grain.id)).all()
     return [r[0] for r in rows], np.array([r[1] for r in rows], dtype=np.float64)
 
 
