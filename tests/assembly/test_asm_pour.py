@@ -9,7 +9,7 @@ import zipfile
 
 import numpy as np
 import pytest
-from sandgen.assembly.deposition import Container, DepositionError, PourParams, run_pour
+from sandgen.assembly.deposition import Container, DepositionError, InterpenetrationError, PourParams, run_pour
 from sandgen.assembly.metrics import MAX_INTERPENETRATION_D
 from sandgen.assembly.pipeline import build_assembly
 from sandgen.assembly.selection import PoolGrain
@@ -91,6 +91,28 @@ def test_unsettled_pour_fails_with_reason_and_no_bundle(make_grains, tmp_path):
         build_assembly(pool_of(make_grains(40, 0.3, seed=4)), SMALL, seed=0, fmt="stl", out_zip=out,
                        params=PourParams(max_frames_per_wave=4, **LOW_DROP))
     assert not out.exists()
+
+
+def test_a_pour_that_interpenetrates_is_poured_again_at_twice_the_substeps(make_grains, tmp_path, monkeypatch):
+    from sandgen.assembly import pipeline
+
+    calls = []
+
+    def first_fails(*args, **kwargs):  # the real checks, after a first settled pour is held too deep
+        calls.append(len(calls))
+        if len(calls) == 1:
+            raise InterpenetrationError("interpenetration 0.0154 mm between neighbours exceeds 5% of the median D")
+        return real(*args, **kwargs)
+
+    real = pipeline.measure
+    monkeypatch.setattr(pipeline, "measure", first_fails)
+    events = []
+    m = build_assembly(pool_of(make_grains(24, 0.3, seed=6)), Container(0.6, 0.3), seed=1, fmt="stl",
+                       out_zip=tmp_path / "b.zip", progress=events.append, params=PourParams(substeps=5, **LOW_DROP))
+    assert len(calls) == 2 and m["pour"]["attempts"] == 2 and m["pour"]["substeps"] == 10
+    repour = [e for e in events if e["stage"] == "repour"]
+    assert len(repour) == 1 and repour[0]["substeps"] == 10 and "interpenetration" in repour[0]["reason"]
+    assert (tmp_path / "b.zip").exists()
 
 
 def test_hung_pour_times_out(make_grains):

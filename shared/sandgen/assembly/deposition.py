@@ -26,6 +26,10 @@ class DepositionError(RuntimeError):
     """A failed, exploded or timed-out pour, or an assembly that fails its checks; str() is the reason."""
 
 
+class InterpenetrationError(DepositionError):
+    """A settled pour whose neighbours overlap deeper than the check allows (a finer time step helps)."""
+
+
 @dataclass(frozen=True)
 class Container:
     """Closed-bottom cylinder, mm. The fill height is the height the packing must reach."""

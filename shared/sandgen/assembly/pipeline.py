@@ -9,8 +9,13 @@ from pathlib import Path
 import numpy as np
 
 from sandgen.assembly import metrics as am
-from sandgen.assembly.deposition import Container, DepositionError, PourParams, run_pour
+from sandgen.assembly.deposition import Container, DepositionError, InterpenetrationError, PourParams, run_pour
 from sandgen.assembly.selection import PoolGrain, expected_count
+
+
+#: Pours of one assembly: a pour whose settled grains interpenetrate too deeply is poured again at twice
+#: the solver substeps (a finer time step resolves the contacts the coarser one let overlap).
+POUR_ATTEMPTS = 2
 
 
 def _grain_metrics(g: PoolGrain) -> dict:
@@ -28,8 +33,8 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
     """Checks and metrics of a settled assembly: grains in world coordinates (mm), their volume
     centroids position (n, 3) mm.
 
-    Raises DepositionError when a grain is outside the container or neighbours interpenetrate by
-    more than MAX_INTERPENETRATION_D x median D.
+    Raises DepositionError when a grain is outside the container, InterpenetrationError when neighbours
+    interpenetrate by more than MAX_INTERPENETRATION_D x median D.
 
     Returns
     -------
@@ -43,7 +48,7 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
     pairs, gaps = am.pair_gaps(world, position, slack)
     deepest = float(max(0.0, -gaps.min())) if len(gaps) else 0.0
     if deepest > am.MAX_INTERPENETRATION_D * median_d:
-        raise DepositionError(f"interpenetration {deepest:.4g} mm between neighbours exceeds "
+        raise InterpenetrationError(f"interpenetration {deepest:.4g} mm between neighbours exceeds "
                               f"{am.MAX_INTERPENETRATION_D:.0%} of the median D ({median_d:.4g} mm)")
     # Porosity below the rough top (one median D under the rim), and in a central sub-volume away from
     # the wall by w_r and from the floor and that top by w_z. None where a region is empty.
@@ -171,17 +176,26 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         if progress:
             progress({"stage": "pour", **report})
 
-    result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
-    used = result.used
-    world_all = am.world_vertices([local[i] for i in used], result.position, result.rotation)
-    keep = _struck_off(result.position, container)
-    used_kept = used[keep]
-    world = [world_all[k] for k in keep]
-    kfaces = [faces[i] for i in used_kept]
-    if progress:
-        progress({"stage": "measure", "grains": len(world)})
-    med_used = float(np.median([gm[i]["D"] for i in used_kept]))
-    out, edges = measure(world, kfaces, result.position[keep], container, med_used, contact_tol_d)
+    for attempt in range(POUR_ATTEMPTS):
+        result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
+        used = result.used
+        world_all = am.world_vertices([local[i] for i in used], result.position, result.rotation)
+        keep = _struck_off(result.position, container)
+        used_kept = used[keep]
+        world = [world_all[k] for k in keep]
+        kfaces = [faces[i] for i in used_kept]
+        if progress:
+            progress({"stage": "measure", "grains": len(world)})
+        med_used = float(np.median([gm[i]["D"] for i in used_kept]))
+        try:
+            out, edges = measure(world, kfaces, result.position[keep], container, med_used, contact_tol_d)
+            break
+        except InterpenetrationError as exc:
+            if attempt == POUR_ATTEMPTS - 1:
+                raise
+            if progress:
+                progress({"stage": "repour", "reason": str(exc), "substeps": 2 * params.substeps})
+            params = dataclasses.replace(params, substeps=2 * params.substeps)
     D, C, F, E = (np.array([gm[i][k] for i in used_kept]) for k in ("D", "C", "F", "E"))
     solid = float(sum(gm[i]["volume"] for i in used_kept))
     out.update({
@@ -191,7 +205,7 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         "solid_volume_mm3": solid,
         "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
         "grain_stats": summary(D, C, F, E),
-        "pour": result.report,
+        "pour": {**result.report, "substeps": params.substeps, "attempts": attempt + 1},
         "seed": int(seed),
     })
     rows = _grain_rows(grains, gm, used_kept, result.position[keep], result.rotation[keep])
