@@ -84,14 +84,13 @@ def _cover(covered: np.ndarray, grid: VoxelGrid, centre: np.ndarray, r: float) -
     covered[lo[0]:hi[0] + 1, lo[1]:hi[1] + 1, lo[2]:hi[2] + 1] |= d2 <= r * r
 
 
-def _count_within(mask: np.ndarray, grid: VoxelGrid, centre: np.ndarray, r: float) -> int:
-    """Number of true voxels of `mask` whose centres lie within r of centre (mm)."""
-    lo = np.maximum(0, np.floor((centre - r - grid.origin) / grid.pitch).astype(int))
-    hi = np.minimum(np.array(mask.shape) - 1, np.ceil((centre + r - grid.origin) / grid.pitch).astype(int))
-    ax = [grid.origin[a] + grid.pitch * np.arange(lo[a], hi[a] + 1) for a in range(3)]
-    d2 = ((ax[0][:, None, None] - centre[0]) ** 2 + (ax[1][None, :, None] - centre[1]) ** 2
-          + (ax[2][None, None, :] - centre[2]) ** 2)
-    return int((mask[lo[0]:hi[0] + 1, lo[1]:hi[1] + 1, lo[2]:hi[2] + 1] & (d2 <= r * r)).sum())
+def _counts_within(mask: np.ndarray, grid: VoxelGrid, centres: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    """Numbers (c,) of true voxels of `mask` whose centres lie within radii[i] of centres[i] (mm), all
+    candidates against all true voxels at once."""
+    p = grid.centres(np.argwhere(mask))
+    d2 = ((p[None, :, 0] - centres[:, 0, None]) ** 2 + (p[None, :, 1] - centres[:, 1, None]) ** 2
+          + (p[None, :, 2] - centres[:, 2, None]) ** 2)
+    return (d2 <= (radii * radii)[:, None]).sum(1)
 
 
 def place_spheres(grid: VoxelGrid, accuracy: float, max_spheres: int = MAX_SPHERES) -> tuple[np.ndarray, np.ndarray]:
@@ -113,17 +112,15 @@ def place_spheres(grid: VoxelGrid, accuracy: float, max_spheres: int = MAX_SPHER
             break
         pool = np.argwhere(depth >= _CANDIDATE_DEPTH * deepest)
         reach = grid.distance[tuple(pool.T)]
-        best, gain = None, 0
-        for q in pool[np.argsort(-reach, kind="stable")[:CANDIDATES]]:
-            c, r = grid.centres(q), float(grid.distance[tuple(q)])
-            n = _count_within(remaining, grid, c, r)
-            if n > gain:
-                best, gain = (c, r), n
-        if best is None:
+        tried = pool[np.argsort(-reach, kind="stable")[:CANDIDATES]]
+        c, r = grid.centres(tried), grid.distance[tuple(tried.T)].astype(np.float64)
+        gains = _counts_within(remaining, grid, c, r)
+        best = int(np.argmax(gains))  # the first of the largest gain
+        if gains[best] <= 0:
             break
-        _cover(covered, grid, *best)
-        centres.append(best[0])
-        radii.append(best[1])
+        _cover(covered, grid, c[best], float(r[best]))
+        centres.append(c[best])
+        radii.append(float(r[best]))
     if not radii:
         raise ValueError("no sphere fits the grain on this grid")
     return np.array(centres), np.array(radii)
