@@ -1,6 +1,6 @@
 """The exported decks run in real engines: LAMMPS settles a poured assembly of more than 200 grains
-under gravity (it must run: .ci/run installs it); YADE and LIGGGHTS run their decks where they are
-installed, and say which command installs them where they are not."""
+under gravity (it must run); YADE and LIGGGHTS run their decks where they are installed (.ci/run
+installs all three), and say which command installs them where they are not."""
 
 from __future__ import annotations
 
