@@ -19,9 +19,9 @@ demo: install
 	$(BIN)/sandgen generate --n 64 --seed 0 --out out/demo
 	$(BIN)/sandgen stats out/demo
 
-## The whole test suite (what CI runs).
+## The whole test suite (what CI runs), on two workers: each module runs whole on one (tests/conftest.py).
 test: install
-	$(BIN)/python -m pytest -q --timeout=1800 tests
+	$(BIN)/python -m pytest -q -n 2 --dist loadgroup --timeout=1800 tests
 
 ## Access, bad-input, schemathesis and fault-injection tests; writes out/reliability.json (README figures).
 faults: install

@@ -42,6 +42,21 @@ from sandgen.testing.reliability import RELIABILITY_AREAS, record_test_report
 os.environ.setdefault("SANDGEN_ALLOWED_HOSTS", "testserver,localhost,127.0.0.1,[::1]")
 
 
+#: Test folders whose modules share one resource (the integration tests' Redis database on 6379), so
+#: their modules run one after another on one worker of a parallel run.
+SHARED_RESOURCE_FOLDERS = ("tests/integration/",)
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_collection_modifyitems(config, items):
+    """Groups for `pytest -n N --dist loadgroup` (make test): each module is one group, so its module
+    fixtures are built once, on one worker; the modules of a SHARED_RESOURCE_FOLDERS folder are one."""
+    for item in items:
+        path = item.nodeid.split("::", 1)[0]
+        group = next((folder for folder in SHARED_RESOURCE_FOLDERS if path.startswith(folder)), path)
+        item.add_marker(pytest.mark.xdist_group(group))
+
+
 def pytest_runtest_logreport(report):
     """Record each reliability test's outcome, so a failing one shows in the report as a failure."""
     record_test_report(report, RELIABILITY_AREAS)
