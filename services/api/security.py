@@ -1,7 +1,8 @@
 """Access control of the HTTP API: key dependencies, per-key limits, and the protective middleware.
 
 - `require_key(scope)`: a dependency for mutating routes. 401 without a valid key, 403 for a revoked
-  key or one without the scope, 429 + Retry-After over the key's requests per minute; a failed
+  key or one without the scope, 429 + Retry-After over the key's requests per minute (keyed reads of
+  grain pictures count apart, at ten times the limit: OWN_BUCKETS); a failed
   authentication gets 429 instead of 401 after too many failures from its address or for the key
   prefix it tried (a valid key is never refused for those). Returns the key's row, or
   None when keys are not required (embedded default on loopback). Limits are counted in Redis, or
@@ -19,6 +20,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import re
 from typing import Annotated, Callable
 
 from fastapi import Depends, FastAPI, HTTPException, Request
@@ -45,6 +47,10 @@ DB_RETRY_AFTER_S = 5
 OPEN_PATHS = ("/healthz", "/readyz", "/openapi.json", "/docs")
 #: Routes of owned objects: they check their viewer against the owner themselves (viewer_key).
 OWNED_PREFIXES = ("/jobs/", "/assemblies/")
+#: Keyed reads counted in a bucket of their own, at a multiple of the key's requests per minute: the
+#: page's grid asks for one picture per card (40 a page), which would spend the key's limit for every
+#: other request in three pages.
+OWN_BUCKETS = {"pictures": (re.compile(r"/grains/[^/]+/picture\.png"), 10)}
 
 api_key_header = APIKeyHeader(name=KEY_HEADER, auto_error=False,
                               description="API key (`sandgen keys create`); required on mutating routes in service mode.")
@@ -96,8 +102,10 @@ def _refuse_failed(request: Request, token: str | None, exc: AuthError) -> HTTPE
     return HTTPException(status_code=401, detail=exc.message, headers={"WWW-Authenticate": KEY_HEADER})
 
 
-def _check(request: Request, session: Session, token: str | None, scope: str | None) -> ApiKey | None:
-    """Authenticate `token` for `scope` and count the request against the key's rate limit.
+def _check(request: Request, session: Session, token: str | None, scope: str | None,
+           bucket: str | None = None, factor: int = 1) -> ApiKey | None:
+    """Authenticate `token` for `scope` and count the request against the key's rate limit (times
+    `factor`, in the key's `bucket` of OWN_BUCKETS when one is named).
 
     The key is checked first, always: a valid key answers to its own rate limit alone. A failed
     authentication is counted and answered by _refuse_failed.
@@ -109,10 +117,11 @@ def _check(request: Request, session: Session, token: str | None, scope: str | N
         raise _refuse_failed(request, token, exc) from None
     if session.dirty:  # last_used_at moved
         session.commit()
-    limit = key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute
-    decision = request.app.state.limiter.check(key.id, limit)
+    limit = factor * (key.rate_limit_per_minute or settings.sandgen_rate_limit_per_minute)
+    decision = request.app.state.limiter.check(key.id if bucket is None else f"{key.id}:{bucket}", limit)
     if not decision.allowed:
-        raise _too_many(decision, f"rate limit of {limit} requests per minute exceeded for this API key")
+        what = "requests" if bucket is None else f"requests for {bucket}"
+        raise _too_many(decision, f"rate limit of {limit} {what} per minute exceeded for this API key")
     request.state.api_key = key
     return key
 
@@ -182,8 +191,10 @@ def read_access(request: Request) -> None:
     if (request.method not in ("GET", "HEAD") or path in OPEN_PATHS or path.startswith(OWNED_PREFIXES)
             or not policy.reads_keyed(settings)):
         return
+    bucket, factor = next(((name, factor) for name, (pattern, factor) in OWN_BUCKETS.items()
+                           if pattern.fullmatch(path)), (None, 1))
     with request.app.state.sessionmaker() as session:
-        _check(request, session, request.headers.get(KEY_HEADER), "read")
+        _check(request, session, request.headers.get(KEY_HEADER), "read", bucket, factor)
 
 
 def claim_grains(session: Session, key: ApiKey | None, job_id: str, n: int, settings: Settings,

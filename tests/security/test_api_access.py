@@ -108,6 +108,18 @@ def test_rate_limit_answers_429_with_retry_after(make_client):
     assert _jobs(settings) == 4
 
 
+def test_keyed_picture_reads_count_apart_at_ten_times_the_limit(make_client):
+    settings, client = make_client(sandgen_keys_for_reads=True)
+    _, token = _key(settings, "read", rate_limit_per_minute=2)
+    headers = {"X-API-Key": token}
+    pictures = [client.get(f"/grains/g{i:05d}/picture.png", headers=headers).status_code for i in range(21)]
+    assert pictures == [404] * 20 + [429]  # a grid's pictures: through the limiter, to the route (no such grain)
+    over = client.get("/grains/g00000/picture.png", headers=headers)
+    assert "20 requests for pictures per minute" in over.json()["detail"]
+    reads = [client.get("/grains", headers=headers).status_code for _ in range(3)]
+    assert reads == [200, 200, 429]  # the key's own limit is untouched by the pictures
+
+
 def test_queued_grain_cap_refuses_with_the_figures(make_client):
     settings, client = make_client(sandgen_max_queued_grains=500)
     _, token = _key(settings, "generate")
