@@ -49,7 +49,7 @@ def measure(world: list[np.ndarray], faces: list[np.ndarray], position: np.ndarr
     deepest = float(max(0.0, -gaps.min())) if len(gaps) else 0.0
     if deepest > am.MAX_INTERPENETRATION_D * median_d:
         raise InterpenetrationError(f"interpenetration {deepest:.4g} mm between neighbours exceeds "
-                              f"{am.MAX_INTERPENETRATION_D:.0%} of the median D ({median_d:.4g} mm)")
+                                    f"{am.MAX_INTERPENETRATION_D:.0%} of the median D ({median_d:.4g} mm)")
     # Porosity below the rough top (one median D under the rim), and in a central sub-volume away from
     # the wall by w_r and from the floor and that top by w_z. None where a region is empty.
     top = container.height_mm - median_d
