@@ -28,8 +28,7 @@ import json
 import numpy as np
 import torch
 
-from sandgen.data import preprocess
-from sandgen.data.folder import read_grain_folder
+from radial_latent_baselines import radial_coefficients
 from sandgen.data.synth import recorded_size_law
 from sandgen.geometry.metrics import grain_metrics, volume_moments
 from sandgen.geometry.template import sphere_template
@@ -37,7 +36,6 @@ from sandgen.model import fidelity
 from sandgen.model.chance import chance_gaps
 from sandgen.model.evaluation import SIZE_TOLERANCE
 from sandgen.model.two_sample import classifier_two_sample, feature_matrix
-from services.trainer.radial_autoencoder import fit_radial
 
 NEIGHBOURS = 4
 
@@ -90,12 +88,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    folder = read_grain_folder(args.data)
-    points = np.stack([m[0] for m in folder.meshes]).astype(np.float32)
-    scale = preprocess.fit_scale(points)
-    model, _, _, _ = fit_radial(points, scale, seed=0, band_start=None)
-    with torch.no_grad():
-        c = model.coefficients(torch.from_numpy(preprocess.normalise(points, scale))).double().numpy()
+    folder, points, scale, model, c = radial_coefficients(args.data)
     b, k = args.band_start, c.shape[1]
     spread = c.std(0)
     keys = c[:, :b] / spread[:b]

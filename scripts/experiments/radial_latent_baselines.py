@@ -31,6 +31,18 @@ from sandgen.model.evaluation import SIZE_TOLERANCE
 from services.trainer.radial_autoencoder import fit_radial
 
 
+def radial_coefficients(data: str):
+    """(grain folder, points (N, n, 3) mm, scale, radial autoencoder with every axis, coefficients (N, rank))
+    of a grain folder's grains."""
+    folder = read_grain_folder(data)
+    points = np.stack([m[0] for m in folder.meshes]).astype(np.float32)
+    scale = preprocess.fit_scale(points)
+    model, _, _, _ = fit_radial(points, scale, seed=0, band_start=None)
+    with torch.no_grad():
+        c = model.coefficients(torch.from_numpy(preprocess.normalise(points, scale))).double().numpy()
+    return folder, points, scale, model, c
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default="data/f50")
@@ -39,12 +51,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    folder = read_grain_folder(args.data)
-    points = np.stack([m[0] for m in folder.meshes]).astype(np.float32)
-    scale = preprocess.fit_scale(points)
-    model, _, _, _ = fit_radial(points, scale, seed=0, band_start=None)
-    with torch.no_grad():
-        c = model.coefficients(torch.from_numpy(preprocess.normalise(points, scale))).double().numpy()
+    folder, points, scale, model, c = radial_coefficients(args.data)
     spread = c.std(0)
     ref_d = np.array([float(r["D"]) for r in folder.manifest])
     chance = chance_gaps(ref_d, args.n, SIZE_TOLERANCE, size_law=recorded_size_law(folder.meta), draws=2000)
