@@ -54,6 +54,19 @@ def test_faceted_grains_are_told_from_smooth_ones_and_two_smooth_draws_are_not()
     assert same["bound"] == pytest.approx(two_sample.chance_bound(120, 120))
 
 
+def test_rounding_on_flat_facets_does_not_tell_a_set_from_itself():
+    from sandgen.geometry.template import sphere_template
+
+    t = sphere_template(600)
+    grains = _faceted(np.random.default_rng(5), 80, t.faces, t.directions)
+    rounded = [(v.astype(np.float32).astype(np.float64) * (1.0 + 1e-7 * np.random.default_rng(i).standard_normal(v.shape)),
+                f) for i, (v, f) in enumerate(grains)]  # float32 vertices, as a model decodes them
+    exact, noisy = two_sample.feature_matrix(grains), two_sample.feature_matrix(rounded)
+    np.testing.assert_allclose(noisy, exact, rtol=1e-4, atol=1e-4)  # the concave and saddle counts among them
+    test = two_sample.classifier_two_sample(noisy, exact, permutations=0, seed=0)
+    assert test["passed"] and test["accuracy"] <= 0.5  # every grain has its twin on the other side
+
+
 def test_a_failed_two_sample_test_fails_the_seed():
     rows = [{"D": 0.2 + 0.001 * i, "C": 0.5, "F": 0.3, "E": 0.2, "volume": 0.0012, "convexity": 0.9,
              "sphericity": 0.9} for i in range(50)]

@@ -3,7 +3,8 @@
 Each grain becomes a vector of rotation-invariant surface features that no sampler is conditioned on
 (surface_features): the spherical-harmonic power of its log-radius field by degree, the moments of
 the field's fine residual, the dihedral angles between neighbouring faces (flat faces, edges, concave
-folds), the angle deficits at the vertices (corners, saddles) and the true sphericity. Scale, size,
+folds), the angle deficits at the vertices (corners, saddles) and the true sphericity. Angles are read
+at a resolution of 0.1 degrees (ANGLE_RESOLUTION), far above rounding and far below any facet edge. Scale, size,
 C/F/E and convexity are left out: the default sampler is given them. A gradient-boosted tree
 classifier is cross-validated on the pooled features (stratified folds); its held-out accuracy is
 0.5 for sets that cannot be told apart.
@@ -28,6 +29,11 @@ SH_DEGREES = 12
 #: Degree below which the log-radius field is the coarse form; the residual above it is the fine structure.
 COARSE_DEGREE = 4
 QUANTILES = (0.05, 0.25, 0.5, 0.75, 0.95, 0.99)
+#: Angles (dihedral angles, angle deficits) below this are zero at the features' resolution, and a fold
+#: that flat is neither convex nor concave. On a flat facet both angles are zero up to rounding (about
+#: 1e-4 degrees for float32 vertices), and whether that rounding comes out positive or negative says
+#: nothing of the shape, yet a classifier can tell two number formats of one set apart by it.
+ANGLE_RESOLUTION = np.radians(0.1)
 
 
 def _solid_angle_weights(u: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -59,10 +65,15 @@ def _edge_geometry(vertices: np.ndarray, faces: np.ndarray):
     pair = np.flatnonzero((key[1:] == key[:-1]).all(axis=1))
     f1, f2 = owner[pair], owner[pair + 1]
     cos = np.clip((normal[f1] * normal[f2]).sum(1), -1.0, 1.0)
-    angle = np.arccos(cos)
+    angle = _resolved(np.arccos(cos))
     # the second face's far vertex above the first face's plane: the edge folds inward
     lift = ((vertices[opposite[pair + 1]] - vertices[key[pair, 0]]) * normal[f1]).sum(1)
-    return angle, lift > 0, area
+    return angle, (lift > 0) & (angle > 0), area
+
+
+def _resolved(angle: np.ndarray) -> np.ndarray:
+    """Angles (radians) with those smaller in magnitude than ANGLE_RESOLUTION set to zero."""
+    return np.where(np.abs(angle) < ANGLE_RESOLUTION, 0.0, angle)
 
 
 def _angle_deficits(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -74,7 +85,7 @@ def _angle_deficits(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
         b = tri[:, (k + 2) % 3] - tri[:, k]
         cos = (a * b).sum(1) / np.maximum(np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1), 1e-300)
         np.add.at(total, faces[:, k], np.arccos(np.clip(cos, -1.0, 1.0)))
-    return 2.0 * np.pi - total
+    return _resolved(2.0 * np.pi - total)
 
 
 def feature_names() -> list[str]:
