@@ -13,7 +13,8 @@ the NEIGHBOURS training grains whose scaled coarse coefficients lie nearest j's,
 Two more rows map the whole grain by the symmetric-root matrix that gives it the other coarse form's
 second moment per volume (`moments`: its inertia ellipsoid), from the neighbour or from a training grain
 drawn at random (`any grain`), and two sample that mapped surface again along the template's rays
-(`resampled`), as an imported scan is. Each set is measured with the fidelity checks and the classifier
+(`resampled`), as an imported scan is; the `strength` rows stretch a grain only part of the way to
+the other ellipsoid. Each set is measured with the fidelity checks and the classifier
 two-sample test (no permutations) against the training grains; `distinct neighbours` counts the
 training grains that the nearest-neighbour draw ever picks.
 
@@ -52,13 +53,25 @@ def _sqrtm(m: np.ndarray, power: float) -> np.ndarray:
     return np.einsum("nij,nj,nkj->nik", v, w**power, v)
 
 
-def moment_maps(source: np.ndarray, target: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(N, 3, 3) symmetric-root maps M_s^-1/2 M_t^1/2 that give the source solid the target's central
-    second moment per volume M_t (row vectors): its inertia ellipsoid, so its size and form."""
+def _logm(m: np.ndarray) -> np.ndarray:
+    w, v = np.linalg.eigh(m)
+    return np.einsum("nij,nj,nkj->nik", v, np.log(w), v)
+
+
+def _expm(m: np.ndarray) -> np.ndarray:
+    w, v = np.linalg.eigh(m)
+    return np.einsum("nij,nj,nkj->nik", v, np.exp(w), v)
+
+
+def moment_maps(source: np.ndarray, target: np.ndarray, faces: np.ndarray, strength: float = 1.0) -> np.ndarray:
+    """(N, 3, 3) symmetric-root maps M_s^-1/2 M^1/2 that give the source solid the second moment per
+    volume M (row vectors): the target's M_t (its inertia ellipsoid, so its size and form) at strength 1,
+    part of the way from the source's own, exp((1 - s) log M_s + s log M_t), at strength s."""
     vs, _, ms = volume_moments(source, faces)
     vt, _, mt = volume_moments(target, faces)
     ms, mt = ms / vs[:, None, None], mt / vt[:, None, None]
-    return np.einsum("nij,njk->nik", _sqrtm(ms, -0.5), _sqrtm(mt, 0.5))
+    m = mt if strength == 1.0 else _expm((1.0 - strength) * _logm(ms) + strength * _logm(mt))
+    return np.einsum("nij,njk->nik", _sqrtm(ms, -0.5), _sqrtm(m, 0.5))
 
 
 def radial_resample(points: np.ndarray, maps: np.ndarray, directions: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -119,6 +132,9 @@ def main() -> None:
     u = sphere_template(points.shape[1]).directions
     runs["moments, neighbour, resampled"] = radial_resample(whole[nb], moment_maps(whole[nb], coarse_clouds, faces), u, faces)
     runs["moments, any grain, resampled"] = radial_resample(whole[anyone], moment_maps(whole[anyone], coarse_clouds, faces), u, faces)
+    for strength in (0.1, 0.25, 0.5):
+        runs[f"moments, any grain, strength {strength}"] = np.einsum(
+            "nvi,nij->nvj", whole[anyone], moment_maps(whole[anyone], coarse_clouds, faces, strength))
     ref_d = np.array([float(r["D"]) for r in folder.manifest])
     chance = chance_gaps(ref_d, len(c), SIZE_TOLERANCE, size_law=recorded_size_law(folder.meta), draws=2000)
     reference = feature_matrix([(p, faces) for p in points])
