@@ -42,19 +42,25 @@ from sandgen.testing.reliability import RELIABILITY_AREAS, record_test_report
 os.environ.setdefault("SANDGEN_ALLOWED_HOSTS", "testserver,localhost,127.0.0.1,[::1]")
 
 
-#: Test folders whose modules share one resource (the integration tests' Redis database on 6379), so
-#: their modules run one after another on one worker of a parallel run.
-SHARED_RESOURCE_FOLDERS = ("tests/integration/",)
+#: Test folders whose modules share one resource (integration: a Redis database on 6379; dem: the
+#: session's Blender pour), so their modules run one after another on one worker of a parallel run.
+SHARED_RESOURCE_FOLDERS = ("tests/integration/", "tests/dem/")
+#: Marks of long modules: their groups are handed out first, so that none of them ends a parallel run alone.
+LONG_MARKS = ("slow", "faults", "integration")
 
 
 @pytest.hookimpl(tryfirst=True)
 def pytest_collection_modifyitems(config, items):
     """Groups for `pytest -n N --dist loadgroup` (make test): each module is one group, so its module
-    fixtures are built once, on one worker; the modules of a SHARED_RESOURCE_FOLDERS folder are one."""
+    fixtures are built once, on one worker; the modules of a SHARED_RESOURCE_FOLDERS folder are one.
+    The groups holding a LONG_MARKS module come first (the order within each group is kept)."""
+    groups = {}
     for item in items:
         path = item.nodeid.split("::", 1)[0]
-        group = next((folder for folder in SHARED_RESOURCE_FOLDERS if path.startswith(folder)), path)
-        item.add_marker(pytest.mark.xdist_group(group))
+        groups[item] = next((folder for folder in SHARED_RESOURCE_FOLDERS if path.startswith(folder)), path)
+        item.add_marker(pytest.mark.xdist_group(groups[item]))
+    long = {groups[item] for item in items if any(item.get_closest_marker(m) for m in LONG_MARKS)}
+    items.sort(key=lambda item: groups[item] not in long)
 
 
 def pytest_runtest_logreport(report):

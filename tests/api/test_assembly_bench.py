@@ -10,6 +10,8 @@ from sandgen.catalog.queries import GrainFilter
 from services.bench.assembly_deficit import request_body, run_assembly_deficit_bench, summary_table, verdict
 from services.cli.main import app
 
+pytestmark = pytest.mark.slow  # a long module: a parallel run starts it early
+
 CONTAINER = {"diameter_mm": 0.7, "height_mm": 0.3}
 
 

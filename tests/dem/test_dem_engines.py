@@ -13,6 +13,8 @@ import zipfile
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.slow  # a long module: a parallel run starts it early
+
 MAX_OVERLAP_D50 = 0.05  # largest overlap between clumps of different grains after settling
 MAX_SPEED_M_S = 0.5  # a clump flying off would move at the speed of a fall from far higher
 RELAX, SETTLE = 1500, 2500

@@ -18,6 +18,8 @@ from pathlib import Path
 import httpx
 import pytest
 
+pytestmark = pytest.mark.slow  # a long module: a parallel run starts it early
+
 ROOT = Path(__file__).resolve().parents[2]
 _spec = importlib.util.spec_from_file_location("wheel_env", ROOT / "scripts" / "wheel_env.py")
 wheel_env = importlib.util.module_from_spec(_spec)

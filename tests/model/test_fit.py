@@ -15,6 +15,8 @@ from sandgen.geometry.io import write_mesh
 from services.cli.main import app
 from services.trainer.fit import FitError, check_sizes, fit
 
+pytestmark = pytest.mark.slow  # a long module: a parallel run starts it early
+
 
 def _scan_folder(grain_folder: Path, out: Path, count: int, scale: float = 1000.0) -> Path:
     """The first `count` grains as STL files in µm (as scans arrive), and one broken file."""
