@@ -3,9 +3,9 @@
 Each grain becomes a vector of rotation-invariant surface features that no sampler is conditioned on
 (surface_features): the spherical-harmonic power of its log-radius field by degree, the moments of
 the field's fine residual, the dihedral angles between neighbouring faces (flat faces, edges, concave
-folds), the angle deficits at the vertices (corners, saddles) and the true sphericity. Angles are read
-at a resolution of 0.1 degrees (ANGLE_RESOLUTION), far above rounding and far below any facet edge. Scale, size,
-C/F/E and convexity are left out: the default sampler is given them. A gradient-boosted tree
+folds), the angle deficits at the vertices (corners, saddles) and the true sphericity, angles read at
+0.1 degrees (ANGLE_RESOLUTION: far above rounding, far below a facet's edge). Scale, size, C/F/E and
+convexity are left out: the default sampler is given them. A gradient-boosted tree
 classifier is cross-validated on the pooled features (stratified folds); its held-out accuracy is
 0.5 for sets that cannot be told apart.
 
