@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from sandgen.assembly import metrics as am
-from sandgen.assembly.deposition import Container, DepositionError, InterpenetrationError, PourParams, run_pour
+from sandgen.assembly.deposition import (Container, DepositionError, InterpenetrationError, PourParams, PourResult,
+                                         run_pour)
 from sandgen.assembly.selection import PoolGrain, expected_count
 
 
@@ -126,6 +127,79 @@ def _manifest(source: dict | None, container: Container, thickness: float, param
     }
 
 
+@dataclasses.dataclass
+class CheckedPour:
+    """A pour that passed its checks: the pour's result, the indices (into result.used) of the grains
+    kept after the strike-off and their pool indices, their world meshes and faces, the metrics and
+    contact edges of `measure`, and the settings and number of pours it took."""
+
+    result: PourResult
+    keep: list[int]
+    used_kept: np.ndarray
+    world: list[np.ndarray]
+    faces: list[np.ndarray]
+    metrics: dict
+    edges: list[tuple[int, int, float]]
+    params: PourParams
+    attempts: int
+
+
+def _checked_pour(local, faces, gm, volumes, container, median_d, expected, params, contact_tol_d, wave,
+                  progress) -> CheckedPour:
+    """Pour, strike off and check; a pour that fails the interpenetration check alone is poured again
+    at twice the substeps, up to POUR_ATTEMPTS pours (the last failure is raised)."""
+    attempt = 1
+    while True:
+        result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
+        world_all = am.world_vertices([local[i] for i in result.used], result.position, result.rotation)
+        keep = _struck_off(result.position, container)
+        used_kept = result.used[keep]
+        world, kfaces = [world_all[k] for k in keep], [faces[i] for i in used_kept]
+        if progress:
+            progress({"stage": "measure", "grains": len(world)})
+        med_used = float(np.median([gm[i]["D"] for i in used_kept]))
+        try:
+            metrics, edges = measure(world, kfaces, result.position[keep], container, med_used, contact_tol_d)
+            return CheckedPour(result, keep, used_kept, world, kfaces, metrics, edges, params, attempt)
+        except InterpenetrationError as exc:
+            if attempt == POUR_ATTEMPTS:
+                raise
+            if progress:
+                progress({"stage": "repour", "reason": str(exc), "substeps": 2 * params.substeps})
+            params = dataclasses.replace(params, substeps=2 * params.substeps)
+            attempt += 1
+
+
+def _pour_figures(pour: CheckedPour, gm: list[dict], expected: int, container: Container, seed: int) -> dict:
+    """The metrics of the pour beside `measure`'s: counts, solid volume, container, the kept grains'
+    size and shape statistics, the pour's own report and its settings."""
+    from sandgen.geometry.stats import summary
+
+    kept = pour.used_kept
+    D, C, F, E = (np.array([gm[i][k] for i in kept]) for k in ("D", "C", "F", "E"))
+    return {
+        "grains_poured": len(pour.result.used),
+        "grains_struck_off": int(len(pour.result.used) - len(kept)),
+        "expected_grains": int(expected),
+        "solid_volume_mm3": float(sum(gm[i]["volume"] for i in kept)),
+        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
+        "grain_stats": summary(D, C, F, E),
+        "pour": {**pour.result.report, "substeps": pour.params.substeps, "attempts": pour.attempts},
+        "seed": int(seed),
+    }
+
+
+def _dem_members(grains, local, faces, gm, used_kept, position, rotation, container, accuracy, codes,
+                 clumps_for) -> tuple[dict, dict]:
+    """The bundle's dem/ members and their summary for the kept grains (sandgen.dem.exports)."""
+    from sandgen.dem.exports import dem_members
+
+    return dem_members([grains[i] for i in used_kept], [local[i] for i in used_kept],
+                       faces_of=[faces[i] for i in used_kept], position=position, rotation=rotation,
+                       d_mm=[gm[i]["D"] for i in used_kept], container=container, accuracy=accuracy, codes=codes,
+                       clumps_for=clumps_for)
+
+
 def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt: str, out_zip: str | Path,
                    progress: Callable[[dict], None] | None = None, params: PourParams | None = None,
                    contact_tol_d: float = am.DEFAULT_CONTACT_TOLERANCE_D, source: dict | None = None,
@@ -154,7 +228,6 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     from sandgen.assembly.bundle import container_mesh, write_bundle
     from sandgen.assembly.sections import all_sections
     from sandgen.geometry.io import mesh_format
-    from sandgen.geometry.stats import summary
 
     fmt = mesh_format(fmt).name
     if not grains:
@@ -176,39 +249,12 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
         if progress:
             progress({"stage": "pour", **report})
 
-    for attempt in range(POUR_ATTEMPTS):
-        result = run_pour(list(zip(local, faces)), volumes, container, median_d, expected, params, wave)
-        used = result.used
-        world_all = am.world_vertices([local[i] for i in used], result.position, result.rotation)
-        keep = _struck_off(result.position, container)
-        used_kept = used[keep]
-        world = [world_all[k] for k in keep]
-        kfaces = [faces[i] for i in used_kept]
-        if progress:
-            progress({"stage": "measure", "grains": len(world)})
-        med_used = float(np.median([gm[i]["D"] for i in used_kept]))
-        try:
-            out, edges = measure(world, kfaces, result.position[keep], container, med_used, contact_tol_d)
-            break
-        except InterpenetrationError as exc:
-            if attempt == POUR_ATTEMPTS - 1:
-                raise
-            if progress:
-                progress({"stage": "repour", "reason": str(exc), "substeps": 2 * params.substeps})
-            params = dataclasses.replace(params, substeps=2 * params.substeps)
-    D, C, F, E = (np.array([gm[i][k] for i in used_kept]) for k in ("D", "C", "F", "E"))
-    solid = float(sum(gm[i]["volume"] for i in used_kept))
-    out.update({
-        "grains_poured": len(used),
-        "grains_struck_off": int(len(used) - len(used_kept)),
-        "expected_grains": int(expected),
-        "solid_volume_mm3": solid,
-        "container": {"diameter_mm": container.diameter_mm, "height_mm": container.height_mm},
-        "grain_stats": summary(D, C, F, E),
-        "pour": {**result.report, "substeps": params.substeps, "attempts": attempt + 1},
-        "seed": int(seed),
-    })
-    rows = _grain_rows(grains, gm, used_kept, result.position[keep], result.rotation[keep])
+    pour = _checked_pour(local, faces, gm, volumes, container, median_d, expected, params, contact_tol_d, wave,
+                         progress)
+    params, used_kept, world, kfaces = pour.params, pour.used_kept, pour.world, pour.faces
+    position, rotation = pour.result.position[pour.keep], pour.result.rotation[pour.keep]
+    out = {**pour.metrics, **_pour_figures(pour, gm, expected, container, seed)}
+    rows = _grain_rows(grains, gm, used_kept, position, rotation)
     if progress:
         progress({"stage": "bundle", "grains": len(world)})
     images = all_sections(world, kfaces, container.radius_mm, container.height_mm)
@@ -216,18 +262,11 @@ def build_assembly(grains: list[PoolGrain], container: Container, seed: int, fmt
     manifest = _manifest(source, container, thickness, params)
     extra = {}
     if exports:
-        from sandgen.dem.exports import dem_members
-
         if progress:
             progress({"stage": "clumps", "grains": len(world)})
-        kept = [grains[i] for i in used_kept]
-        members, summary_ = dem_members(kept, [local[i] for i in used_kept], faces_of=[faces[i] for i in used_kept],
-                                        position=result.position[keep], rotation=result.rotation[keep],
-                                        d_mm=[gm[i]["D"] for i in used_kept], container=container,
-                                        accuracy=clump_accuracy, codes=exports, clumps_for=clumps_for)
-        extra.update(members)
-        out["dem"] = summary_
-        manifest["dem"] = summary_
+        extra, out["dem"] = _dem_members(grains, local, faces, gm, used_kept, position, rotation, container,
+                                         clump_accuracy, exports, clumps_for)
+        manifest["dem"] = out["dem"]
     write_bundle(out_zip, fmt, world, kfaces, container_mesh(container.radius_mm, container.height_mm, thickness),
-                 rows, out, edges, images, manifest, extra)
+                 rows, out, pour.edges, images, manifest, extra)
     return out
