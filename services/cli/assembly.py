@@ -50,6 +50,63 @@ def _catalog_pool(filters, container, seed):
         return catalog_pool(s, [ids[i] for i in order]), len(ids)
 
 
+def _assembly_order(source, fmt, collision, d_min, d_max, c, f, e, diameter, height, export, clump_accuracy):
+    """`assemble`'s options checked (a clear failure naming the option otherwise): (mesh format name,
+    Filters, Container, DEM codes)."""
+    from sandgen.assembly.deposition import Container
+    from sandgen.assembly.selection import Filters
+    from sandgen.dem.clumps import check_accuracy
+    from sandgen.dem.exports import parse_codes
+    from sandgen.geometry.io import mesh_format
+
+    if source not in ("catalog", "reference"):
+        fail("--source must be catalog or reference")
+    try:
+        fmt = mesh_format(fmt).name
+    except ValueError as exc:
+        fail(f"--format: {exc}")
+    if collision not in ("convex_hull", "mesh"):
+        fail("--collision must be convex_hull or mesh")
+    try:
+        filters = Filters(d_min=d_min, d_max=d_max, c=_range(c), f=_range(f), e=_range(e))
+        container = Container(diameter_mm=diameter, height_mm=height)
+    except ValueError as exc:
+        fail(str(exc))
+    try:
+        exports = parse_codes(export)
+    except ValueError as exc:
+        fail(f"--export: {exc}")
+    if clump_accuracy is not None:
+        try:
+            check_accuracy(clump_accuracy)
+        except ValueError as exc:
+            fail(f"--clump-accuracy: {exc}")
+    return fmt, filters, container, exports
+
+
+def _assembly_pool(source, reference, filters, container, seed, exports, clump_accuracy):
+    """The pool `assemble` pours from a grain folder or the catalog: (pool, matching grains, where they
+    came from, the catalog's clumps for the exports or None)."""
+    from sandgen.assembly.selection import reference_pool
+
+    if source == "reference":
+        if reference is None:
+            fail("--source reference needs --reference DIR (a grain folder, e.g. from sandgen synth)")
+        try:
+            pool, _, matching = reference_pool(reference, filters, container.volume_mm3, seed)
+        except (ValueError, OSError) as exc:
+            fail(str(exc))
+        return pool, matching, {"source": "reference", "reference": str(reference)}, None
+    pool, matching = _catalog_pool(filters, container, seed)
+    clumps_for = None
+    if exports:
+        from sandgen.config import Settings
+        from services.worker.assembly_job import catalog_clumps_for
+
+        clumps_for = catalog_clumps_for(Settings(), clump_accuracy)
+    return pool, matching, {"source": "catalog"}, clumps_for
+
+
 def assemble(
     d_min: float | None = typer.Option(None, "--d-min", help="Smallest grain size D, mm."),
     d_max: float | None = typer.Option(None, "--d-max", help="Largest grain size D, mm."),
@@ -72,55 +129,14 @@ def assemble(
 ) -> None:
     """Pour grains of a targeted size and shape into a cylinder (Blender) and write the bundle zip."""
     need("deposition", "assemble")
-    from sandgen.assembly.deposition import Container, DepositionError, PourParams
+    from sandgen.assembly.deposition import DepositionError, PourParams
     from sandgen.assembly.pipeline import build_assembly
-    from sandgen.assembly.selection import Filters, reference_pool
 
-    if source not in ("catalog", "reference"):
-        fail("--source must be catalog or reference")
-    from sandgen.geometry.io import mesh_format
-
-    try:
-        fmt = mesh_format(fmt).name
-    except ValueError as exc:
-        fail(f"--format: {exc}")
-    if collision not in ("convex_hull", "mesh"):
-        fail("--collision must be convex_hull or mesh")
-    try:
-        filters = Filters(d_min=d_min, d_max=d_max, c=_range(c), f=_range(f), e=_range(e))
-        container = Container(diameter_mm=diameter, height_mm=height)
-    except ValueError as exc:
-        fail(str(exc))
-    from sandgen.dem.clumps import check_accuracy
-    from sandgen.dem.exports import parse_codes
-
-    try:
-        exports = parse_codes(export)
-    except ValueError as exc:
-        fail(f"--export: {exc}")
-    if clump_accuracy is not None:
-        try:
-            check_accuracy(clump_accuracy)
-        except ValueError as exc:
-            fail(f"--clump-accuracy: {exc}")
+    fmt, filters, container, exports = _assembly_order(source, fmt, collision, d_min, d_max, c, f, e, diameter,
+                                                       height, export, clump_accuracy)
     t0 = time.time()
-    if source == "reference":
-        if reference is None:
-            fail("--source reference needs --reference DIR (a grain folder, e.g. from sandgen synth)")
-        try:
-            pool, _, matching = reference_pool(reference, filters, container.volume_mm3, seed)
-        except (ValueError, OSError) as exc:
-            fail(str(exc))
-        where = {"source": "reference", "reference": str(reference)}
-    else:
-        pool, matching = _catalog_pool(filters, container, seed)
-        where = {"source": "catalog"}
-    clumps_for = None
-    if source == "catalog" and exports:
-        from sandgen.config import Settings
-        from services.worker.assembly_job import catalog_clumps_for
-
-        clumps_for = catalog_clumps_for(Settings(), clump_accuracy)
+    pool, matching, where, clumps_for = _assembly_pool(source, reference, filters, container, seed, exports,
+                                                       clump_accuracy)
     bar, update = _wave_bar(height, "pour")
     try:
         metrics = build_assembly(pool, container, seed, fmt, out, progress=update,
