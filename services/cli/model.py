@@ -105,6 +105,53 @@ def export_cmd(
     emit(result, as_json, f"wrote {result['decoder']} and {result['denoiser']}")
 
 
+def _generation_setup(n, sampler, steps, backend, d_range, cfe, convexity, model, threads):
+    """`generate`'s options checked (a clear failure naming the option otherwise) and its model loaded:
+    (the box, GrainFilter, and the Sampler)."""
+    from sandgen.catalog.queries import FilterError, parse_box
+    from sandgen.model.samplers import SAMPLERS
+    from sandgen.runtime import load_sampler
+
+    if n < 1:
+        fail("--n must be at least 1")
+    if sampler is not None and sampler not in SAMPLERS:
+        fail(f"unknown sampler {sampler!r}: one of {', '.join(SAMPLERS)}")
+    if steps is not None and not 1 <= steps <= 1000:
+        fail("--steps must be in 1..1000")
+    if backend not in ("onnx", "torch"):
+        fail(f"unknown backend {backend!r}: onnx or torch")
+    try:
+        box = parse_box(d_range, cfe, convexity)
+    except FilterError as exc:
+        fail(str(exc))
+    if backend == "torch":
+        need("torch", "--backend torch")
+    try:
+        return box, load_sampler(model, backend=backend, threads=threads)
+    except (FileNotFoundError, ValueError) as exc:
+        fail(str(exc))
+
+
+def _generated(smp, box, n, seed, steps, sampler, batch_size):
+    """The grains of `generate`: (grains, the targeted report or {}, the shortfall message or None); aimed
+    at the box when it names a range (fails when no grain lands inside)."""
+    from sandgen.runtime.pipeline import make_grains
+    from sandgen.runtime.targeted import make_targeted_grains
+
+    if not box.as_params():
+        return make_grains(smp, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
+                           progress=progress_enabled()), {}, None
+    try:
+        found = make_targeted_grains(smp, box, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
+                                     progress=progress_enabled())
+    except ValueError as exc:  # an unconditional model, a box without training grains
+        fail(str(exc))
+    shortfall = found.shortfall(n)
+    if not found.grains:
+        fail(shortfall, code=1)
+    return found.grains, {"box": box.as_params(), **found.report()}, shortfall
+
+
 def generate_cmd(
     n: int = typer.Option(..., "--n", help="Number of grains."),
     seed: int = typer.Option(0, "--seed", help="Seed: same seed, same grains (whatever the backend)."),
@@ -127,47 +174,12 @@ def generate_cmd(
     the command exits with status 1 and the yield reached."""
     import time
 
-    from sandgen.catalog.queries import FilterError, parse_box
     from sandgen.data.folder import manifest_descriptors, write_grain_folder
     from sandgen.geometry.stats import summary
-    from sandgen.model.samplers import SAMPLERS
-    from sandgen.runtime import load_sampler
-    from sandgen.runtime.pipeline import make_grains
-    from sandgen.runtime.targeted import make_targeted_grains
 
-    if n < 1:
-        fail("--n must be at least 1")
-    if sampler is not None and sampler not in SAMPLERS:
-        fail(f"unknown sampler {sampler!r}: one of {', '.join(SAMPLERS)}")
-    if steps is not None and not 1 <= steps <= 1000:
-        fail("--steps must be in 1..1000")
-    if backend not in ("onnx", "torch"):
-        fail(f"unknown backend {backend!r}: onnx or torch")
-    try:
-        box = parse_box(d_range, cfe, convexity)
-    except FilterError as exc:
-        fail(str(exc))
-    if backend == "torch":
-        need("torch", "--backend torch")
-    try:
-        smp = load_sampler(model, backend=backend, threads=threads)
-    except (FileNotFoundError, ValueError) as exc:
-        fail(str(exc))
+    box, smp = _generation_setup(n, sampler, steps, backend, d_range, cfe, convexity, model, threads)
     started = time.perf_counter()
-    targeted, shortfall = {}, None
-    if box.as_params():
-        try:
-            found = make_targeted_grains(smp, box, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
-                                         progress=progress_enabled())
-        except ValueError as exc:  # an unconditional model, a box without training grains
-            fail(str(exc))
-        grains, targeted = found.grains, {"box": box.as_params(), **found.report()}
-        shortfall = found.shortfall(n)
-        if not grains:
-            fail(shortfall, code=1)
-    else:
-        grains = make_grains(smp, n, seed, steps=steps, sampler_name=sampler, batch_size=batch_size,
-                             progress=progress_enabled())
+    grains, targeted, shortfall = _generated(smp, box, n, seed, steps, sampler, batch_size)
     wall = time.perf_counter() - started
     names = [f"gen_{seed}_{g.sample_index:06d}" for g in grains]
     meta = {"kind": "generated", "model_version": smp.model_version, "model_dir": str(smp.model_dir), "seed": seed,
