@@ -60,7 +60,7 @@ def test_cancel_stops_the_running_batch_and_frees_the_quota_when_it_stops(cluste
     try:
         job = _post(cluster, api, tiny_boxes["narrow"], 2 * BATCH, seed=11)  # two batches of 160 attempts
         wait_for(lambda: _running(cluster, job["id"]), 60, "a batch to run", poll_s=0.05)
-        time.sleep(1.0)  # a round or two into it
+        time.sleep(0.2)  # into the batch, well before its 160 attempts end (on a fast worker in about a second)
         t0 = time.monotonic()
         ack = httpx.post(f"{api.url}/jobs/{job['id']}:cancel", headers=cluster.headers(), timeout=30)
         assert ack.status_code == 200, ack.text
